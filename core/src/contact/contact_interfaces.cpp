@@ -369,12 +369,20 @@ void ContactInterfaces::run_pass(Interface& interface, Pass& pass, double time, 
       // In local coordinates: a node on an edge belongs to both sides. A shell's contact surface
       // reaches round its edges by the offsets (shell_sides.hpp), so that layers whose edges line
       // up, as a folded strip's do, keep their edge nodes in contact.
-      const double tolerance =
-          shell ? 1e-3 + 2.0 * shell_edge_reach(segment, slave.node_half_thickness[a]) : 1e-3;
-      const bool on_segment =
-          segment.n_nodes == 3
-              ? pair.xi >= -tolerance && pair.eta >= -tolerance && pair.xi + pair.eta <= 1.0 + tolerance
-              : std::fabs(pair.xi) <= 1.0 + tolerance && std::fabs(pair.eta) <= 1.0 + tolerance;
+      constexpr double tolerance = 1e-3;
+      ShellEdgeReach reach;
+      if (shell) {
+        std::array<std::array<double, 3>, 4> corners{};
+        for (size_t b = 0; b < 4; ++b)
+          for (size_t c = 0; c < 3; ++c) corners[b][c] = position[c][static_cast<size_t>(segment.nodes[b])];
+        reach =
+            shell_edge_reach(corners, segment.n_nodes, segment.half_thickness + slave.node_half_thickness[a]);
+      }
+      const bool on_segment = segment.n_nodes == 3
+                                  ? pair.xi >= -tolerance - reach.xi && pair.eta >= -tolerance - reach.eta &&
+                                        pair.xi + pair.eta <= 1.0 + tolerance + reach.third
+                                  : std::fabs(pair.xi) <= 1.0 + tolerance + reach.xi &&
+                                        std::fabs(pair.eta) <= 1.0 + tolerance + reach.eta;
       if (shell)
         pass.shell_sides.orient(pair.slave, pair.segment,
                                 segment.half_thickness + slave.node_half_thickness[a], pair.gap, pair.normal);
@@ -404,6 +412,7 @@ void ContactInterfaces::run_pass(Interface& interface, Pass& pass, double time, 
       if (static_cast<int>(chunk.size()) == ld_) locate_chunk();
     }
   locate_chunk();
+  pass.shell_sides.forget_unseen();
 
   // IGNORE = 1, 2: the first look at the pairs records how deep each node starts.
   if (interface.penetration_as_reference && pass.initial_penetration.empty()) {

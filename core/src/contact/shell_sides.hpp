@@ -26,27 +26,40 @@
 namespace talus {
 
 /// How far round its edges a shell segment's contact surface reaches, in the segment's local
-/// coordinates per unit of its span (the rounded edge of LS-DYNA's shell contact surface): the
-/// pair's offsets over the segment's size. A quadrilateral's size is sqrt of its area (exact for
-/// a square; a stretched one reaches a little further along its long side). A triangle's area
-/// coordinates run from 0 to 1 over a height, so its size is its smallest height, 2 A over its
-/// longest side (max_diagonal): the reach is then at most the offsets (sqrt(A) gave 2.6 times
-/// the offsets on an equilateral triangle).
-inline double shell_edge_reach(const ContactSegment& segment, double slave_half_thickness) {
-  if (!(segment.area > 0.0)) return 0.0;
-  const double offsets = segment.half_thickness + slave_half_thickness;
-  if (segment.n_nodes == 3) return 0.5 * offsets * segment.max_diagonal / (2.0 * segment.area);
-  return offsets / std::sqrt(segment.area);
-}
+/// coordinates (the square-cornered form of the rounded edge of LS-DYNA's shell contact
+/// surface): the pair's offsets measured across each edge, in the plane. A quadrilateral's xi
+/// runs from -1 to 1 across the distance between its edges xi = -1 and xi = 1, which is A over
+/// the mean length of those two edges (exact for a parallelogram), so the reach across them is
+/// 2 offsets times that mean length over A; eta likewise. A triangle's area coordinate s (of
+/// node 1, abi.h) runs from 0 to 1 over node 1's height, 2 A over the opposite side |x2 - x0|,
+/// so the reach across that side is offsets |x2 - x0| / (2 A); t (node 2) across |x1 - x0|, and
+/// 1 - s - t (node 0) across |x2 - x1|. Measured on the current geometry. A quadrilateral's
+/// reach is at most 0.99 (half its span past the edge), where the kinds' projections stay exact.
+struct ShellEdgeReach {
+  double xi = 0.0, eta = 0.0;  ///< a quadrilateral's |xi| <= 1 + xi, |eta| <= 1 + eta
+  double third = 0.0;          ///< a triangle's: s >= -xi, t >= -eta, s + t <= 1 + third
+};
+ShellEdgeReach shell_edge_reach(const std::array<std::array<double, 3>, 4>& corners, int n_nodes,
+                                double offsets);
 
 class ShellSides {
  public:
   /// Turns the kind's one-sided gap and normal of the pair (slave node `slave`, shell segment
   /// `segment`) into the two-sided ones, with offsets the sum of the pair's half thicknesses.
   void orient(int32_t slave, int32_t segment, double offsets, double& gap, std::array<double, 3>& normal);
+  /// Forgets the held pairs not oriented since the last call: pairs that stopped being
+  /// candidates (a node that left the segment's neighbourhood starts afresh, from its geometric
+  /// side, if it comes back). Call once per locate, after every pair was oriented.
+  void forget_unseen();
+  /// The number of pairs held (for tests and diagnostics).
+  size_t held() const { return held_.size(); }
 
  private:
-  std::unordered_map<int64_t, int8_t> held_;  // pairs inside the band: the side they came from
+  struct Held {
+    int8_t side = 1;    // the side the pair came from
+    bool seen = false;  // oriented since the last forget_unseen
+  };
+  std::unordered_map<int64_t, Held> held_;  // pairs inside the band
 };
 
 }  // namespace talus

@@ -12,8 +12,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -234,6 +236,123 @@ TEST(ContactControls, UnsupportedControlContactFieldIsRefusedByName) {
     EXPECT_NE(std::string(error.what()).find("RWPNAL"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("test.k:"), std::string::npos) << error.what();
   }
+}
+
+/// A fixed plate of nx x ny shells of a x b mm (t = 2 mm, so the contact surface is 1 mm off its
+/// mid-surface z = 0 on either side), nodes from 2001, part 2, and point masses (nodes 1, 2, ...
+/// at `probes`, 0.1 g each, on no element) as the node-set slave side 3 of a nodes-to-surface
+/// contact; `extra` adds cards.
+std::string plate_and_probes_deck(int nx, int ny, double a, double b,
+                                  const std::vector<std::array<double, 3>>& probes, double end_time,
+                                  const std::string& extra) {
+  std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + card({number(end_time)}) + "*NODE\n";
+  char line[160];
+  std::vector<int64_t> plate_nodes, probe_nodes;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const int id = 2001 + i + (nx + 1) * j;
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", id, a * i, b * j, 0.0);
+      deck += line;
+      plate_nodes.push_back(id);
+    }
+  for (size_t p = 0; p < probes.size(); ++p) {
+    std::snprintf(line, sizeof(line), "%8zu%16.9g%16.9g%16.9g\n", p + 1, probes[p][0], probes[p][1],
+                  probes[p][2]);
+    deck += line;
+    probe_nodes.push_back(static_cast<int64_t>(p + 1));
+  }
+  deck += "*ELEMENT_SHELL\n";
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int n = 2001 + i + (nx + 1) * j;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 2001 + i + nx * j, 2, n, n + 1, n + nx + 2,
+                    n + nx + 1);
+      deck += line;
+    }
+  deck += "*ELEMENT_MASS\n";
+  for (size_t p = 0; p < probes.size(); ++p) {
+    std::snprintf(line, sizeof(line), "%8zu%8zu%16.9e%8d\n", p + 1, p + 1, 1e-4, 0);
+    deck += line;
+  }
+  deck += "*PART\nplate\n" + card({"2", "2", "1"}) + "*SECTION_SHELL\n" + card({"2", "2", "0.833333", "2"}) +
+          card({"2.0"}) + "*MAT_ELASTIC\n" + card({"1", number(density), "2.0", "0.3"}) +
+          node_set_cards(2, plate_nodes) + "*BOUNDARY_SPC_SET\n" +
+          card({"2", "0", "1", "1", "1", "1", "1", "1"}) + node_set_cards(3, probe_nodes) +
+          "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) + card({"3", "2", "4", "3"}) + card({"0.0"}) +
+          card({"1.0"}) + extra + "*END\n";
+  return deck;
+}
+
+// The contact surface of a shell reaches round its edges by the offsets, measured across each
+// edge (shell_sides.hpp): exact for a stretched segment too. One fixed 2 x 8 mm shell (offsets
+// 1 mm: the plate's half thickness, the probes have none); probes fall at 1 mm/ms from 0.5 mm
+// above its contact surface, beside its edges: 0.75 mm past a long edge and 0.75 mm past a short
+// edge (inside the reach: caught, they bounce back up), 1.5 mm past either (outside: they fall
+// past the plate's plane). With the reach of a square of the same area (offsets / sqrt(A) in xi
+// and eta, the former rule), the probe 0.75 mm past the long edge fell through (reach 0.5 mm
+// there) and the one 1.5 mm past the short edge was caught (reach 2 mm there). (Past the long
+// edge the reach is capped at 0.99 mm, half the 2 mm span: the 1.5 mm probe is outside either
+// way, but was caught before the cap, its projection stopped at xi = 2 by the SDK.)
+TEST(ContactControls, ShellEdgeReachIsTheOffsetsAcrossEachEdgeOfAStretchedSegment) {
+  const std::vector<std::array<double, 3>> probes{
+      {2.75, 4.0, 1.5}, {1.0, 8.75, 1.5}, {3.5, 4.0, 1.5}, {1.0, 9.5, 1.5}};
+  TemporaryFolder folder("contact_shell_edge_reach");
+  talus::RunOptions options;
+  options.output_directory = folder.path();
+  auto run = prepare_run(plate_and_probes_deck(1, 1, 2.0, 8.0, probes, 3.0,
+                                               node_set_cards(4, {1, 2, 3, 4}) + "*INITIAL_VELOCITY\n" +
+                                                   card({"4"}) + card({"0.0", "0.0", "-1.0"})),
+                         options);
+  const auto summary = run.solver->run();
+  ASSERT_EQ(summary.termination, "normal") << summary.reason;
+  std::vector<double> final_height;
+  for (int64_t id = 1; id <= 4; ++id)
+    final_height.push_back(
+        run.solver->positions()[2][static_cast<size_t>(run.model->nodes.index_of_id.at(id))]);
+  std::printf(
+      "probes beside a 2 x 8 mm shell, final heights: %.3f %.3f (0.75 mm past an edge), %.3f %.3f "
+      "(1.5 mm past)\n",
+      final_height[0], final_height[1], final_height[2], final_height[3]);
+  // Caught at 0.5 ms, they bounce back elastically: about 1 + 2.5 mm up at 3 ms; free ones fall
+  // to 1.5 - 3 = -1.5 mm. The bounds sit halfway, far from either.
+  EXPECT_GT(final_height[0], 2.0);
+  EXPECT_GT(final_height[1], 2.0);
+  EXPECT_LT(final_height[2], -1.0);
+  EXPECT_LT(final_height[3], -1.0);
+}
+
+// A pair's held side (shell_sides.hpp) is forgotten when the pair stops being a candidate. The
+// probe starts 0.5 mm above the mid-surface of a fixed 2 x 2 plate of 5 mm shells (inside the
+// 1 mm band: held above, pushed up), is driven off the plate 12.5 mm past its edge (beyond the
+// search margin, 2.5 + 1 mm), down to 0.5 mm below the mid-surface, and back under the plate:
+// it comes back into the band from below, so it must be pushed down. A held side kept from
+// before (the former behaviour) pushed it up, through the plate, by 1.5 mm of penetration.
+TEST(ContactControls, HeldShellSideIsForgottenWhenThePairStopsBeingACandidate) {
+  const std::string motion = curve_cards(11, {{0.0, 0.0}, {1.0, 20.0}, {2.0, 20.0}, {3.0, 0.0}, {4.0, 0.0}}) +
+                             curve_cards(12, {{0.0, 0.0}, {1.0, 0.0}, {2.0, -1.0}, {4.0, -1.0}}) +
+                             "*BOUNDARY_PRESCRIBED_MOTION_NODE\n" + card({"1", "1", "2", "11"}) +
+                             card({"1", "3", "2", "12"}) + "*BOUNDARY_SPC_NODE\n" +
+                             card({"1", "0", "0", "1", "0"});
+  TemporaryFolder folder("contact_shell_held_side");
+  talus::RunOptions options;
+  options.output_directory = folder.path();
+  auto run = prepare_run(plate_and_probes_deck(2, 2, 5.0, 5.0, {{2.5, 2.5, 0.5}}, 4.0, motion), options);
+  const auto summary = run.solver->run();
+  ASSERT_EQ(summary.termination, "normal") << summary.reason;
+  const auto history = read_csv(folder / "histories" / "contact_1.csv");
+  double start_force = 0.0, end_force = 0.0;
+  for (size_t row = 0; row < history.rows(); ++row) {
+    const double t = history["t"][row];
+    if (t > 0.0 && t < 0.2) start_force = std::max(start_force, history["slave_fz"][row]);
+    if (t > 3.2) {
+      end_force = std::min(end_force, history["slave_fz"][row]);
+      EXPECT_LE(history["slave_fz"][row], 0.0) << "pushed up through the plate at t = " << t;
+    }
+  }
+  std::printf("probe in the band above, then below: slave fz %.4g kN at the start, %.4g kN at the end\n",
+              start_force, end_force);
+  EXPECT_GT(start_force, 0.0);  // pushed up out of the band at the start
+  EXPECT_LT(end_force, 0.0);    // and down at the end
 }
 
 }  // namespace
