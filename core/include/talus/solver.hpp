@@ -177,7 +177,9 @@ class Solver {
  private:
   /// Deletes the elements whose kind reported a failure in the last force computation: their
   /// forces this cycle are dropped, their energy moves to eroded, the deletion is logged.
-  void erode_failed_elements(double time);
+  void erode_failed_elements(double time, double dt);
+  /// Power of an element's forces of this cycle on its nodes' velocities v(n+1/2).
+  double dropped_force_power(const ElementBlock& block, int element) const;
   /// Writes the deletions not yet written to histories/erosion.csv and the run log.
   void write_erosions();
   void build_blocks();

@@ -58,16 +58,17 @@ void ContactInterfaces::follow_erosion(const std::vector<ErosionEvent>& erosions
   // elsewhere in the model must keep.
   for (Interface& interface : interfaces_) changed = rebuild_sides(interface, eroded_parts) || changed;
   if (!changed) return;
-  const std::vector<int32_t> old_contact_nodes = contact_nodes_;
   std::vector<int32_t> nodes = side_nodes();
-  // A node that leaves every surface carries no contact force from now on, and a node that joins
-  // starts with none behind it (the trapezoidal work of apply uses the previous force).
-  for (int32_t node : old_contact_nodes)
-    if (!std::binary_search(nodes.begin(), nodes.end(), node))
-      for (size_t c = 0; c < 3; ++c) {
-        contact_force_[c][static_cast<size_t>(node)] = 0.0;
-        previous_contact_force_[c][static_cast<size_t>(node)] = 0.0;
-      }
+  // A node that leaves every surface carries no contact force from now on; apply still counts
+  // the last half-step of its work, (f(n) + 0) / 2 over this step, and then clears it, so that a
+  // node that joins again starts with none behind it (the trapezoidal work uses the previous
+  // force).
+  for (int32_t node : contact_nodes_)
+    if (!std::binary_search(nodes.begin(), nodes.end(), node)) departing_nodes_.push_back(node);
+  departing_nodes_.erase(
+      std::remove_if(departing_nodes_.begin(), departing_nodes_.end(),
+                     [&](int32_t node) { return std::binary_search(nodes.begin(), nodes.end(), node); }),
+      departing_nodes_.end());
   contact_nodes_ = std::move(nodes);
 }
 

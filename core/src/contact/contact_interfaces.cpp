@@ -523,8 +523,9 @@ void ContactInterfaces::apply(double time, double dt, int64_t cycle, const std::
                               const NodalVectors& position, const NodalVectors& velocity,
                               NodalVectors& force) {
   std::swap(contact_force_, previous_contact_force_);
-  for (int32_t node : contact_nodes_)
-    for (size_t c = 0; c < 3; ++c) contact_force_[c][static_cast<size_t>(node)] = 0.0;
+  for (const auto* nodes : {&contact_nodes_, &departing_nodes_})
+    for (int32_t node : *nodes)
+      for (size_t c = 0; c < 3; ++c) contact_force_[c][static_cast<size_t>(node)] = 0.0;
   stable_time_step_ = infinity;
   for (Interface& interface : interfaces_) {
     interface.force = {};
@@ -550,6 +551,16 @@ void ContactInterfaces::apply(double time, double dt, int64_t cycle, const std::
       work += dt * velocity[c][node] * 0.5 * (previous_contact_force_[c][node] + contact_force_[c][node]);
     }
   }
+  // Nodes that left every side at an erosion rebuild: the last half-step of their force, then
+  // nothing behind them.
+  for (int32_t index : departing_nodes_) {
+    const auto node = static_cast<size_t>(index);
+    for (size_t c = 0; c < 3; ++c) {
+      work += dt * velocity[c][node] * 0.5 * previous_contact_force_[c][node];
+      previous_contact_force_[c][node] = 0.0;
+    }
+  }
+  departing_nodes_.clear();
   energy_ -= work;
 }
 

@@ -141,9 +141,10 @@ class ContactInterfaces {
   double stable_time_step_ = 0.0;
   double energy_ = 0.0, friction_energy_ = 0.0;
   double search_seconds_ = 0.0;
-  std::vector<int32_t> contact_nodes_;   // every node of every side, ascending
-  NodalVectors contact_force_;           // per model node: the contact force of this apply
-  NodalVectors previous_contact_force_;  // and of the previous one
+  std::vector<int32_t> contact_nodes_;    // every node of every side, ascending
+  std::vector<int32_t> departing_nodes_;  // left every side at the last erosion rebuild
+  NodalVectors contact_force_;            // per model node: the contact force of this apply
+  NodalVectors previous_contact_force_;   // and of the previous one
   const Model* model_ = nullptr;
   size_t erosions_seen_ = 0;
   std::set<int64_t> deleted_solids_;  // ids of the eroded solids

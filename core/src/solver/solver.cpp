@@ -433,7 +433,7 @@ void Solver::compute_forces(double time, double dt) {
   }
   for (const auto& block : blocks_)
     if (block->status != TALUS_STATUS_OK) throw RunError(describe_block_failure(*block, time, cycle_));
-  erode_failed_elements(time);
+  erode_failed_elements(time, dt);
 
   const auto n_nodes = static_cast<int64_t>(model_.nodes.size());
   const int ld = options_.block_length;
@@ -471,7 +471,23 @@ std::array<double, 3> Solver::body_load_acceleration(double time) const {
   return acceleration;
 }
 
-void Solver::erode_failed_elements(double time) {
+double Solver::dropped_force_power(const ElementBlock& block, int element) const {
+  const double* forces = element_force_buffer_.data() + block.force_offset;
+  const auto ld = static_cast<size_t>(block.ld);
+  double power = 0.0;  // v(n+1/2) . f(n+1) over its nodes (and w . m where it has rotations)
+  for (int a = 0; a < block.n_nodes; ++a) {
+    const auto node =
+        static_cast<size_t>(block.connectivity[static_cast<size_t>(a) * ld + static_cast<size_t>(element)]);
+    for (int c = 0; c < block.n_dofs; ++c) {
+      const double f = forces[static_cast<size_t>(block.n_dofs * a + c) * ld + static_cast<size_t>(element)];
+      power += f * (c < 3 ? velocity_[static_cast<size_t>(c)][node]
+                          : angular_velocity_[static_cast<size_t>(c - 3)][node]);
+    }
+  }
+  return power;
+}
+
+void Solver::erode_failed_elements(double time, double dt) {
   for (const auto& block_pointer : blocks_) {
     ElementBlock& block = *block_pointer;
     for (int e = 0; e < block.n; ++e) {
@@ -483,12 +499,16 @@ void Solver::erode_failed_elements(double time) {
       // Its forces of this cycle are dropped: from t(n+1) on it carries no load. Its nodes keep
       // their mass (and momentum); a node left without elements moves freely.
       double* forces = element_force_buffer_.data() + block.force_offset;
+      // Its internal energy counts the whole last step (trapezoidal in its forces), but the
+      // nodes took only the first half of it, from its forces of the cycle before; the second
+      // half, dt v(n+1/2) . f(n+1) / 2, stays with them as motion and is not counted as eroded.
+      const double undelivered = 0.5 * dt * dropped_force_power(block, e);
       for (int row = 0; row < block.n_dofs * block.n_nodes; ++row) forces[row * block.ld + e] = 0.0;
       const auto n_ip = static_cast<size_t>(block.n_integration_points);
       std::vector<double>& stress = block.stress[1 - block.current];  // the state at t(n+1)
       for (size_t c = 0; c < 6 * n_ip; ++c) stress[c * static_cast<size_t>(block.ld) + k] = 0.0;
       // Energy stored or dissipated in it leaves the model with it: counted as eroded energy.
-      const double eroded = block.element_internal[k] + block.element_hourglass[k];
+      const double eroded = block.element_internal[k] + block.element_hourglass[k] + undelivered;
       energy_.internal -= block.element_internal[k];
       energy_.hourglass -= block.element_hourglass[k];
       energy_.eroded += eroded;

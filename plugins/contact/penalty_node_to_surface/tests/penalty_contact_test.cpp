@@ -305,9 +305,14 @@ TEST(PenaltyContact, ShellContactThicknessFromMstAndSfmt) {
 /// pushed the layer in and eroded it, they are exterior and must stop it. TSSFAC 0.6: the one
 /// element thick projectile's breathing mode (an isolated one-point hex) is stable only below
 /// 0.73 h / c. Returns the deepest the projectile's centre bottom node got below the floor node
-/// under it (z = 15 mm at the start), and the number of eroded elements.
-std::pair<double, size_t> projectile_through_eroding_layer(const std::string& master_fields,
-                                                           const char* master_name) {
+/// under it (z = 15 mm at the start), the number of eroded elements and the energy balance error
+/// at the end.
+struct ErodingLayerRun {
+  double deepest = 0.0;
+  size_t eroded = 0;
+  double energy_error = 0.0;
+};
+ErodingLayerRun projectile_through_eroding_layer(const std::string& master_fields, const char* master_name) {
   const double speed = 10.0, end_time = 1.5;
   BoxMesh block;
   block.nx = block.ny = block.nz = 4;
@@ -353,21 +358,28 @@ std::pair<double, size_t> projectile_through_eroding_layer(const std::string& ma
   }
   std::printf(
       "projectile through an eroding layer (master %s): %zu elements eroded, deepest %.3f mm "
-      "below the floor\n",
-      master_name, run.solver->erosions().size(), deepest);
-  return {deepest, run.solver->erosions().size()};
+      "below the floor, energy balance error %.3g\n",
+      master_name, run.solver->erosions().size(), deepest, run.solver->energy_balance_error());
+  return {deepest, run.solver->erosions().size(), run.solver->energy_balance_error()};
 }
 
 TEST(PenaltyContact, FacesExposedByErodedElementsJoinTheSurface) {
   char fields[32];
   std::snprintf(fields, sizeof(fields), "%10s%10s", "1", "2");  // MSID 1, MSTYP 2: part set {2, 3}
-  const auto [deepest, eroded] = projectile_through_eroding_layer(fields, "part set {2, 3}");
+  const auto [deepest, eroded, energy_error] = projectile_through_eroding_layer(fields, "part set {2, 3}");
   EXPECT_GE(eroded, 4u);  // at least the layer's elements under the projectile
   // The floor stops it: the penalty 0.1 K A^2 / V = 0.42 kN/mm of the floor's faces on 9 nodes
   // against 2.0 g at <= 10 mm/ms (about 6 after pushing the layer in) gives v sqrt(m / 9k) <=
   // 0.23 mm as a rigid body. Bound 0.5 mm (a tenth of the element); without the floor's faces it
   // goes on into the block (below).
   EXPECT_LT(deepest, 0.5);
+  // The energy balance closes across the deletions: an eroded element takes out its internal
+  // energy less the half of its last step its nodes never felt (solver.cpp), and a node that
+  // leaves every surface has the last half-step of its contact work counted
+  // (contact_erosion.cpp). Measured 0.50 %; 0.6 % had accrued before the first deletion (the
+  // penalty at 10 mm/ms closing speed). Without the element's half-step 1.22 %, without the
+  // contact's 1.02 %, without both 1.73 %. Bound 0.75 %, 1.5 times what accrues before erosion.
+  EXPECT_LT(energy_error, 0.0075);
 }
 
 // The check can fail: with the top layer alone as the master side, nothing is there once it has
@@ -375,7 +387,8 @@ TEST(PenaltyContact, FacesExposedByErodedElementsJoinTheSurface) {
 TEST(PenaltyContact, WithoutTheExposedFacesTheProjectileEntersTheBlock) {
   char fields[32];
   std::snprintf(fields, sizeof(fields), "%10s%10s", "2", "3");  // MSID 2, MSTYP 3: the layer only
-  const auto [deepest, eroded] = projectile_through_eroding_layer(fields, "part 2");
+  const auto [deepest, eroded, energy_error] = projectile_through_eroding_layer(fields, "part 2");
+  (void)energy_error;
   EXPECT_GE(eroded, 4u);
   EXPECT_GT(deepest, 2.0);
 }
