@@ -38,7 +38,11 @@ std::vector<TiePoint> find_tie_points(const Model& model, const ContactDefinitio
   const size_t n_segments = master.segments.size();
   std::vector<TiePoint> points;
   if (n_segments == 0) return points;
-  // Boxes of the segments, grown by the tolerance: a node off a box cannot tie to its segment.
+  // Boxes of the segments, grown by the tolerance and the offsets: a node off a box cannot tie
+  // to its segment.
+  double largest_slave_offset = 0.0;
+  for (double offset : slave.node_half_thickness)
+    largest_slave_offset = std::max(largest_slave_offset, offset);
   std::vector<std::array<double, 6>> boxes(n_segments);
   std::array<double, 3> low{infinity, infinity, infinity}, high{-infinity, -infinity, -infinity};
   double largest = 0.0;
@@ -52,7 +56,12 @@ std::vector<TiePoint> find_tie_points(const Model& model, const ContactDefinitio
         box[c + 3] = std::max(box[c + 3], x[c]);
       }
     }
-    const double grow = tie_tolerance * std::sqrt(segment.area) * (1.0 + 1e-9) + 1e-12;
+    // A shell's faces lie its contact half thickness off the mid-surface; the slave's own
+    // offset (a shell's) is added per node below, within the largest of them.
+    const double grow =
+        (tie_tolerance * std::sqrt(segment.area) + segment.half_thickness + largest_slave_offset) *
+            (1.0 + 1e-9) +
+        1e-12;
     for (size_t c = 0; c < 3; ++c) {
       box[c] -= grow;
       box[c + 3] += grow;
@@ -94,7 +103,9 @@ std::vector<TiePoint> find_tie_points(const Model& model, const ContactDefinitio
               members[fill[index]++] = static_cast<int32_t>(s);
           }
   }
-  for (int32_t node : slave.nodes) {
+  for (size_t n = 0; n < slave.nodes.size(); ++n) {
+    const int32_t node = slave.nodes[n];
+    const double slave_offset = n < slave.node_half_thickness.size() ? slave.node_half_thickness[n] : 0.0;
     const Vector3 x = reference(model, node);
     bool inside_grid = true;
     for (size_t c = 0; c < 3; ++c) inside_grid = inside_grid && x[c] >= low[c] && x[c] <= high[c];
@@ -112,8 +123,13 @@ std::vector<TiePoint> find_tie_points(const Model& model, const ContactDefinitio
       std::array<Vector3, 4> corners{};
       for (size_t a = 0; a < 4; ++a) corners[a] = reference(model, segment.nodes[a]);
       const auto projection = talus::sdk::project_onto_segment(x, corners, segment.n_nodes);
+      // Within the tolerance of the segment, or of a shell's contact surface on either side:
+      // anywhere in the band |d| <= offsets + tolerance (shells tied at their mid-surfaces, a
+      // solid face resting on a shell's face). The node keeps its offset: the tie carries it
+      // with the face's translation (tied_contacts.hpp), not round the face's rotation.
       const double distance = std::fabs(projection.distance);
-      if (!projection.inside || distance > tie_tolerance * std::sqrt(segment.area)) continue;
+      const double offsets = segment.half_thickness + slave_offset;
+      if (!projection.inside || distance > tie_tolerance * std::sqrt(segment.area) + offsets) continue;
       if (distance < best) {  // strict: equal distances keep the lower segment
         best = distance;
         point = {node, segment.nodes, projection.weights, segment.n_nodes, &card};

@@ -7,6 +7,9 @@
 // own cell only, so the cost is linear in the number of nodes (not slave nodes x segments). A
 // node is tied to the segment it projects inside of, with |gap| at most 5 % of the segment's size
 // (sqrt of its area), the nearest one; equal distances keep the lower segment (deterministic).
+// On a shell segment the gap may also be up to the offsets (the shell's contact half thickness
+// plus the slave node's, if it is on a shell): a solid face resting on a shell's face, or a
+// shell on a shell, ties at the offset it has.
 //
 // Refused (InputError at the card, naming the node): a slave node under *BOUNDARY_SPC in a
 // direction its master face's nodes are not all held in (the tie moves it with its face; a

@@ -228,6 +228,59 @@ TEST(TiedContact, FleshTiedOntoHeldMasterKeepsItsJointShut) {
   EXPECT_GT(top, 1e-3);
 }
 
+TEST(TiedContact, SolidFaceRestingOnAShellIsTiedAtTheShellsOffset) {
+  // The bone is a held plate of 2 x 2 shells (10 x 10 mm, t = 2 mm) at z = 0; the flesh rests on
+  // its upper face, z = t/2 = 1 mm, moving up at 0.5 mm/ms. The flesh's bottom nodes are 1 mm off
+  // the shells' mid-surface, 20 times the 5 % tolerance of a 5 mm segment: they are tied at that
+  // offset and stay put (to round-off, after the first step, as on the held solid above), while
+  // the flesh above them moves. Tied only within the tolerance of the mid-surface, as before,
+  // they would leave with the flesh.
+  BoneAndFlesh model;
+  model.flesh.origin = {5.0, 0.0, 1.0};
+  std::string plate = "*NODE\n";
+  char line[160];
+  std::vector<int64_t> plate_nodes;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) {
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", 1 + i + 3 * j, 5.0 * i, 5.0 * j, 0.0);
+      plate += line;
+      plate_nodes.push_back(1 + i + 3 * j);
+    }
+  plate += "*ELEMENT_SHELL\n";
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int n = 1 + i + 3 * j;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1 + i + 2 * j, 1, n, n + 1, n + 4, n + 3);
+      plate += line;
+    }
+  const std::string body =
+      plate + model.flesh.cards() + "*PART\nbone plate\n" + card({"1", "1", "1"}) + "*SECTION_SHELL\n" +
+      card({"1", "2", "0.833333", "2"}) + card({"2.0"}) + "*MAT_ELASTIC\n" +
+      card({"1", number(bone_density), "10.0", "0.3"}) + "*PART\nflesh\n" + card({"2", "2", "2"}) +
+      "*SECTION_SOLID\n" + card({"2", "1"}) + "*MAT_ELASTIC\n" +
+      card({"2", number(flesh_density), number(flesh_modulus), "0.3"}) +
+      node_set_cards(2, model.flesh.nodes_where([](int, int, int) { return true; })) + "*INITIAL_VELOCITY\n" +
+      card({"2"}) + card({"0", "0", "0.5"}) + node_set_cards(1, plate_nodes) + "*BOUNDARY_SPC_SET\n" +
+      card({"1", "0", "1", "1", "1", "1", "1", "1"}) + tie_card(1, "2", "1");
+  auto run = prepare_run(deck(body, 0.2));
+  run.solver->step();
+  const std::vector<double> after_first_step = run.solver->positions()[2];
+  run.solver->run();
+  double joint = 0.0, top = 0.0;
+  for (int64_t id : model.flesh.nodes_where([](int, int, int) { return true; })) {
+    const auto k = static_cast<size_t>(run.model->nodes.index_of_id.at(id));
+    const double moved = run.solver->positions()[2][k] - after_first_step[k];
+    if (run.model->nodes.reference[2][k] < 1.0 + 1e-9)
+      joint = std::max(joint, std::fabs(moved));
+    else
+      top = std::max(top, std::fabs(moved));
+  }
+  std::printf("flesh on a held shell plate: joint nodes moved %.3g mm, the flesh above up to %.3g mm\n",
+              joint, top);
+  EXPECT_LT(joint, 1e-12);
+  EXPECT_GT(top, 1e-3);
+}
+
 /// The message of the InputError the deck raises ("" when it runs).
 std::string refusal(const std::string& text) {
   try {
