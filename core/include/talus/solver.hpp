@@ -53,8 +53,10 @@ struct ErosionEvent {
   double time = 0.0;  ///< t(n+1) of the cycle its material failed in
   int64_t element_id = 0;
   int64_t part_id = 0;
-  std::string reason;            ///< from the material, e.g. "effective plastic strain reached FAIL"
-  double internal_energy = 0.0;  ///< its internal plus hourglass energy at deletion (eroded energy)
+  std::string reason;  ///< from the material, e.g. "effective plastic strain reached FAIL"
+  /// The energy it took out (eroded energy): its internal plus hourglass energy at deletion, less
+  /// the half of its last step its nodes never felt, dt v(n+1/2) . f(n+1) / 2 (solver.cpp).
+  double internal_energy = 0.0;
 };
 
 /// Which plugin provided a kind used in the run.

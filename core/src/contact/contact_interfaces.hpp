@@ -90,7 +90,8 @@ class ContactInterfaces {
                                                 const std::vector<double>& mass);
   /// Erosion (contact_erosion.cpp): the solids deleted since the last call (the events from
   /// `erosions`' first unseen one on) leave the surfaces, and the faces they shared with the
-  /// remaining solids join them. Call before apply.
+  /// remaining solids join them. Call once per step, immediately before apply, which counts the
+  /// last half-step of work of the nodes that left every side and then forgets them.
   void follow_erosion(const std::vector<ErosionEvent>& erosions);
 
  private:

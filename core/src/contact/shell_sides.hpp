@@ -26,7 +26,7 @@
 namespace talus {
 
 /// How far round its edges a shell segment's contact surface reaches, in the segment's local
-/// coordinates (the square-cornered form of the rounded edge of LS-DYNA's shell contact
+/// coordinates (the flat-edged form of the rounded edge of LS-DYNA's shell contact
 /// surface): the pair's offsets measured across each edge, in the plane. A quadrilateral's xi
 /// runs from -1 to 1 across the distance between its edges xi = -1 and xi = 1, which is A over
 /// the mean length of those two edges (exact for a parallelogram), so the reach across them is
@@ -51,8 +51,6 @@ class ShellSides {
   /// candidates (a node that left the segment's neighbourhood starts afresh, from its geometric
   /// side, if it comes back). Call once per locate, after every pair was oriented.
   void forget_unseen();
-  /// The number of pairs held (for tests and diagnostics).
-  size_t held() const { return held_.size(); }
 
  private:
   struct Held {

@@ -125,13 +125,17 @@ std::vector<TiePoint> find_tie_points(const Model& model, const ContactDefinitio
       const auto projection = talus::sdk::project_onto_segment(x, corners, segment.n_nodes);
       // Within the tolerance of the segment, or of a shell's contact surface on either side:
       // anywhere in the band |d| <= offsets + tolerance (shells tied at their mid-surfaces, a
-      // solid face resting on a shell's face). The node keeps its offset: the tie carries it
-      // with the face's translation (tied_contacts.hpp), not round the face's rotation.
+      // solid face resting on a shell's face). The node keeps its offset h: the tie carries it
+      // with the mid-surface point's motion (tied_contacts.hpp), not round the face's rotation
+      // (a slip of about h times the rotation; no moment reaches the shell).
       const double distance = std::fabs(projection.distance);
       const double offsets = segment.half_thickness + slave_offset;
       if (!projection.inside || distance > tie_tolerance * std::sqrt(segment.area) + offsets) continue;
-      if (distance < best) {  // strict: equal distances keep the lower segment
-        best = distance;
+      // The nearest: by its distance from the mid-surface or from a face of the shell, whichever
+      // is smaller (a node on a shell's face is as near as one on a solid's face).
+      const double misfit = std::min(distance, std::fabs(distance - offsets));
+      if (misfit < best) {  // strict: equal distances keep the lower segment
+        best = misfit;
         point = {node, segment.nodes, projection.weights, segment.n_nodes, &card};
       }
     }

@@ -3,8 +3,8 @@
 // reference geometry, and the checks of what a tie may join. Private to the solver.
 //
 // Search: the master segments of a card are bucket-sorted into a uniform grid of cells as large
-// as the largest segment grown by the tie tolerance; each slave node looks at the segments of its
-// own cell only, so the cost is linear in the number of nodes (not slave nodes x segments). A
+// as the largest segment grown by the tie tolerance (and the offsets on shells); each slave node looks at the
+// segments of its own cell only, so the cost is linear in the number of nodes (not slave nodes x segments). A
 // node is tied to the segment it projects inside of, with |gap| at most 5 % of the segment's size
 // (sqrt of its area), the nearest one; equal distances keep the lower segment (deterministic).
 // On a shell segment the gap may also be up to the offsets (the shell's contact half thickness

@@ -50,10 +50,23 @@ constexpr std::array<talus_state_variable, 3> tangential_state = {
 
 constexpr std::array<talus_card_field, 0> no_fields = {};
 
-/// The nodal weights of the projection point from its local coordinates.
+/// The nodal weights of the projection point from its local coordinates, taken on the segment:
+/// a node paired past an edge (a shell's contact surface reaches round its edges) shares its
+/// force and mass as at a point of the edge (the coordinates clamped onto the segment), never
+/// with extrapolated (negative) weights, which could make the segment's mass at the point zero
+/// or negative and its damping and stable step NaN.
 std::array<double, 4> weights(int n_nodes, double xi, double eta) {
-  if (n_nodes == 3) return {1.0 - xi - eta, xi, eta, 0.0};
-  return talus::sdk::quadrilateral_shape(xi, eta);
+  if (n_nodes == 3) {
+    xi = std::max(0.0, xi);
+    eta = std::max(0.0, eta);
+    if (xi + eta > 1.0) {
+      const double sum = xi + eta;
+      xi /= sum;
+      eta /= sum;
+    }
+    return {1.0 - xi - eta, xi, eta, 0.0};
+  }
+  return talus::sdk::quadrilateral_shape(std::clamp(xi, -1.0, 1.0), std::clamp(eta, -1.0, 1.0));
 }
 
 struct PenaltyNodeToSurface {

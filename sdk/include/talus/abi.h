@@ -470,8 +470,11 @@ typedef struct talus_contact_block {
   const double* segment_max_diagonal;   /* ld, the shell segment's longest diagonal; 0 for solids */
   const double* segment_thickness;      /* ld, half the shell thickness (offset), 0 for solids */
   /* Written by locate, read by compute_forces: */
-  double* local_coordinates; /* 2*ld: (xi, eta) of the projection, in [-1, 1]^2 on the segment
-                                (a triangle: the first two area coordinates, in [0, 1]) */
+  double* local_coordinates; /* 2*ld: (xi, eta) of the projection, in [-1, 1]^2 on the segment,
+                                node a at the corner of talus::sdk::quadrilateral_shape (node 0
+                                at (-1, -1), 1 at (1, -1), 2 at (1, 1), 3 at (-1, 1)); a
+                                triangle: the area coordinates (weights) of nodes 1 and 2, in
+                                [0, 1]. The core's shell edge reach relies on this convention. */
   double* gap;               /* ld: signed distance along the segment's outward normal, less the
                                 thickness offsets; negative = penetration. A shell segment
                                 (max_diagonal > 0) is two-sided: the core turns locate's gap

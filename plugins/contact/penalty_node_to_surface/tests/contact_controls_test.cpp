@@ -278,8 +278,8 @@ std::string plate_and_probes_deck(int nx, int ny, double a, double b,
           card({"2.0"}) + "*MAT_ELASTIC\n" + card({"1", number(density), "2.0", "0.3"}) +
           node_set_cards(2, plate_nodes) + "*BOUNDARY_SPC_SET\n" +
           card({"2", "0", "1", "1", "1", "1", "1", "1"}) + node_set_cards(3, probe_nodes) +
-          "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) + card({"3", "2", "4", "3"}) + card({"0.0"}) +
-          card({"1.0"}) + extra + "*END\n";
+          "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) + card({"3", "2", "4", "3"}) +
+          card({"0.0"}) + card({"1.0"}) + extra + "*END\n";
   return deck;
 }
 
@@ -288,8 +288,8 @@ std::string plate_and_probes_deck(int nx, int ny, double a, double b,
 // 1 mm: the plate's half thickness, the probes have none); probes fall at 1 mm/ms from 0.5 mm
 // above its contact surface, beside its edges: 0.75 mm past a long edge and 0.75 mm past a short
 // edge (inside the reach: caught, they bounce back up), 1.5 mm past either (outside: they fall
-// past the plate's plane). With the reach of a square of the same area (offsets / sqrt(A) in xi
-// and eta, the former rule), the probe 0.75 mm past the long edge fell through (reach 0.5 mm
+// past the plate's plane). With the reach of a square of the same area (2 offsets / sqrt(A) in
+// xi and eta, the former rule), the probe 0.75 mm past the long edge fell through (reach 0.5 mm
 // there) and the one 1.5 mm past the short edge was caught (reach 2 mm there). (Past the long
 // edge the reach is capped at 0.99 mm, half the 2 mm span: the 1.5 mm probe is outside either
 // way, but was caught before the cap, its projection stopped at xi = 2 by the SDK.)
@@ -324,9 +324,10 @@ TEST(ContactControls, ShellEdgeReachIsTheOffsetsAcrossEachEdgeOfAStretchedSegmen
 // A pair's held side (shell_sides.hpp) is forgotten when the pair stops being a candidate. The
 // probe starts 0.5 mm above the mid-surface of a fixed 2 x 2 plate of 5 mm shells (inside the
 // 1 mm band: held above, pushed up), is driven off the plate 12.5 mm past its edge (beyond the
-// search margin, 2.5 + 1 mm), down to 0.5 mm below the mid-surface, and back under the plate:
-// it comes back into the band from below, so it must be pushed down. A held side kept from
-// before (the former behaviour) pushed it up, through the plate, by 1.5 mm of penetration.
+// search margin, half the largest segment plus twice the thickest offset, 2.5 + 2 mm), down to 0.5 mm below
+// the mid-surface, and back under the plate: it comes back into the band from below, so it must be pushed
+// down. A held side kept from before (the former behaviour) pushed it up, through the plate, by 1.5 mm of
+// penetration.
 TEST(ContactControls, HeldShellSideIsForgottenWhenThePairStopsBeingACandidate) {
   const std::string motion = curve_cards(11, {{0.0, 0.0}, {1.0, 20.0}, {2.0, 20.0}, {3.0, 0.0}, {4.0, 0.0}}) +
                              curve_cards(12, {{0.0, 0.0}, {1.0, 0.0}, {2.0, -1.0}, {4.0, -1.0}}) +

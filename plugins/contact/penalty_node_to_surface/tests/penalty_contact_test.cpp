@@ -378,8 +378,9 @@ TEST(PenaltyContact, FacesExposedByErodedElementsJoinTheSurface) {
   // leaves every surface has the last half-step of its contact work counted
   // (contact_erosion.cpp). Measured 0.50 %; 0.6 % had accrued before the first deletion (the
   // penalty at 10 mm/ms closing speed). Without the element's half-step 1.22 %, without the
-  // contact's 1.02 %, without both 1.73 %. Bound 0.75 %, 1.5 times what accrues before erosion.
-  EXPECT_LT(energy_error, 0.0075);
+  // contact's 1.02 %, without both 1.73 %. Bound 0.75 %, 1.5 times the measured 0.50 % (an
+  // over-correction, a negative error, must stay inside it too).
+  EXPECT_LT(std::fabs(energy_error), 0.0075);
 }
 
 // The check can fail: with the top layer alone as the master side, nothing is there once it has

@@ -231,7 +231,7 @@ TEST(TiedContact, FleshTiedOntoHeldMasterKeepsItsJointShut) {
 TEST(TiedContact, SolidFaceRestingOnAShellIsTiedAtTheShellsOffset) {
   // The bone is a held plate of 2 x 2 shells (10 x 10 mm, t = 2 mm) at z = 0; the flesh rests on
   // its upper face, z = t/2 = 1 mm, moving up at 0.5 mm/ms. The flesh's bottom nodes are 1 mm off
-  // the shells' mid-surface, 20 times the 5 % tolerance of a 5 mm segment: they are tied at that
+  // the shells' mid-surface, 4 times the 5 % tolerance of a 5 mm segment (0.25 mm): they are tied at that
   // offset and stay put (to round-off, after the first step, as on the held solid above), while
   // the flesh above them moves. Tied only within the tolerance of the mid-surface, as before,
   // they would leave with the flesh.
