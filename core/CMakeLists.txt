@@ -20,6 +20,7 @@ add_library(talus_core SHARED
   src/input/contact_cards.cpp
   src/input/control_contact_cards.cpp
   src/input/segment_set_cards.cpp
+  src/input/element_set_cards.cpp
   src/input/material_cards.cpp
   src/input/rigid_body_cards.cpp
   src/input/joint_stiffness_cards.cpp

@@ -186,13 +186,14 @@ struct HistoryRequests {
   std::vector<SourceLocation> solid_locations;  ///< where each solid id was asked for
 };
 
-/// *SET_SOLID: solid element ids.
-struct SolidSet {
+/// *SET_SOLID, *SET_SHELL: element ids (of solids, of shells).
+struct ElementSet {
   int64_t id = 0;
   std::string title;
   std::vector<int64_t> element_ids;
   SourceLocation location;
 };
+using SolidSet = ElementSet;
 
 /// *DATABASE_CROSS_SECTION_PLANE or _SET: where a resultant force and moment are measured
 /// (core/src/sensors/cross_sections.hpp defines which elements and nodes the cut takes).
@@ -277,8 +278,8 @@ struct ContactDefinition {
   std::string title;
   std::string keyword;  ///< with '*', without the _ID and _TITLE options
   const talus_contact_kind* kind = nullptr;
-  /// SSID, MSID and their types SSTYP, MSTYP: 2 part set, 3 part, 4 node set (slave side only),
-  /// 5 every part (the id ignored).
+  /// SSID, MSID and their types SSTYP, MSTYP: 0 segment set, 1 shell element set, 2 part set,
+  /// 3 part, 4 node set (slave side only), 5 every part (the id ignored).
   int64_t slave_id = 0, master_id = 0;
   int slave_type = 0, master_type = 0;
   double birth = 0.0, death = 1e20;  ///< BT, DT
@@ -364,6 +365,7 @@ struct Model {
   std::vector<RigidWallDefinition> rigid_walls;  ///< *RIGIDWALL_PLANAR, in deck order
   std::vector<ContactDefinition> contacts;       ///< *CONTACT_... interfaces, in deck order
   std::map<int64_t, SegmentSet> segment_sets;    ///< *SET_SEGMENT
+  std::map<int64_t, ElementSet> shell_sets;      ///< *SET_SHELL (_LIST): shell element ids
 
   /// The elements of a family by its element keyword ("*ELEMENT_SHELL"); throws for an unknown one.
   const std::vector<ElementDefinition>& elements_of(const std::string& element_keyword) const;

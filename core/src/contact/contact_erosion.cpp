@@ -1,12 +1,13 @@
-// Contact with eroding solids (contact issue, item 6; plugins/contact/README.md, "Erosion"): when
-// solids are deleted, the sides built from parts are built again without them, so the faces the
-// deleted elements shared with the remaining ones, exterior now, join the surfaces, and the
-// deleted elements' own faces leave. Each slave node keeps its pair state (and its IGNORE
-// reference depth) across the rebuild; a node new to a side starts from the initial state. The
-// search sorts again at the next cycle.
+// Contact with eroding solids and shells (contact issue, item 6; plugins/contact/README.md,
+// "Erosion"): when solids or shells are deleted, the sides built from parts and shell sets are
+// built again without them, so the faces the deleted solids shared with the remaining ones,
+// exterior now, join the surfaces, and the deleted elements' own faces (a deleted shell's
+// segment) leave. Each slave node keeps its pair state (and its IGNORE reference depth) across
+// the rebuild; a node new to a side starts from the initial state. The search sorts again at the
+// next cycle.
 //
 // Segment sets (SSTYP 0) and node sets (SSTYP 4) are not rebuilt: they are lists the deck gives.
-// A rebuild goes through every solid of the model, once per cycle in which solids were deleted.
+// A rebuild goes through every solid and shell of the model, once per cycle with deletions.
 #include "contact_interfaces.hpp"
 
 #include <talus/solver.hpp>
@@ -41,22 +42,38 @@ std::vector<double> carried_over(const std::vector<int32_t>& old_nodes, const st
 
 void ContactInterfaces::follow_erosion(const std::vector<ErosionEvent>& erosions) {
   if (erosions.size() <= erosions_seen_) return;
-  std::map<int64_t, int64_t> part_of_solid;  // only when there is something to look up
+  // An event names an element id and its part; solid and shell ids may be the same number, so an
+  // event is a solid's when a solid of that id is in that part, else a shell's (a part is all
+  // solids or all shells). Looked up only when there is something to look up.
+  std::map<int64_t, int64_t> part_of_solid, part_of_shell;
   for (const ElementDefinition& element : model_->solids) part_of_solid.emplace(element.id, element.part_id);
-  std::set<int64_t> eroded_parts;  // the parts that lost solids since the last call
+  for (const ElementDefinition& element : model_->shells) part_of_shell.emplace(element.id, element.part_id);
+  std::set<int64_t> eroded_parts;  // the parts that lost solids or shells since the last call
+  DeletedElements eroded_now;      // and those elements
   for (size_t k = erosions_seen_; k < erosions.size(); ++k) {
-    const auto found = part_of_solid.find(erosions[k].element_id);
-    if (found != part_of_solid.end() && found->second == erosions[k].part_id &&
-        deleted_solids_.insert(found->first).second)
-      eroded_parts.insert(found->second);
+    const ErosionEvent& event = erosions[k];
+    const auto solid = part_of_solid.find(event.element_id);
+    const auto shell = part_of_shell.find(event.element_id);
+    if (solid != part_of_solid.end() && solid->second == event.part_id) {
+      if (deleted_.solids.insert(event.element_id).second) {
+        eroded_now.solids.insert(event.element_id);
+        eroded_parts.insert(event.part_id);
+      }
+    } else if (shell != part_of_shell.end() && shell->second == event.part_id) {
+      if (deleted_.shells.insert(event.element_id).second) {
+        eroded_now.shells.insert(event.element_id);
+        eroded_parts.insert(event.part_id);
+      }
+    }  // else a beam or discrete element: on no contact surface
   }
   erosions_seen_ = erosions.size();
   if (eroded_parts.empty()) return;
   bool changed = false;
-  // Only the interfaces whose parts lost solids are rebuilt: a rebuild renumbers the segments
+  // Only the interfaces whose parts lost elements are rebuilt: a rebuild renumbers the segments
   // and so forgets the shell sides held per segment (shell_sides.hpp), which an interface
   // elsewhere in the model must keep.
-  for (Interface& interface : interfaces_) changed = rebuild_sides(interface, eroded_parts) || changed;
+  for (Interface& interface : interfaces_)
+    changed = rebuild_sides(interface, eroded_parts, eroded_now) || changed;
   if (!changed) return;
   const std::vector<int32_t> old_contact_nodes = contact_nodes_;
   std::vector<int32_t> nodes = side_nodes();
@@ -71,13 +88,22 @@ void ContactInterfaces::follow_erosion(const std::vector<ErosionEvent>& erosions
   contact_nodes_ = std::move(nodes);
 }
 
-bool ContactInterfaces::rebuild_sides(Interface& interface, const std::set<int64_t>& eroded_parts) {
+bool ContactInterfaces::rebuild_sides(Interface& interface, const std::set<int64_t>& eroded_parts,
+                                      const DeletedElements& eroded_now) {
   const ContactDefinition& definition = *interface.definition;
   const talus_contact_kind& kind = *definition.kind;
-  const auto from_parts = [](int type) { return type == 2 || type == 3 || type == 5; };
+  // Sides built from elements: shell sets (1), part sets (2), parts (3), all parts (5).
+  const auto from_elements = [](int type) { return type == 1 || type == 2 || type == 3 || type == 5; };
   const auto covers_eroded_part = [&](int type, int64_t id) {
     if (type == 5) return true;
     if (type == 3) return eroded_parts.count(id) > 0;
+    if (type == 1) {  // a shell set: one of its shells went
+      const auto set = model_->shell_sets.find(id);
+      if (set == model_->shell_sets.end()) return false;
+      for (int64_t shell : set->second.element_ids)
+        if (eroded_now.shells.count(shell) > 0) return true;
+      return false;
+    }
     if (type != 2) return false;
     for (int64_t part : model_->part_set(id, definition.location).part_ids)
       if (eroded_parts.count(part) > 0) return true;
@@ -90,10 +116,10 @@ bool ContactInterfaces::rebuild_sides(Interface& interface, const std::set<int64
   // The slave nodes of each pass before the rebuild, to carry their state over.
   std::vector<std::vector<int32_t>> old_slave_nodes;
   for (const Pass& pass : interface.passes) old_slave_nodes.push_back(pass.slave->nodes);
-  if (from_parts(definition.slave_type))
-    interface.first = build_contact_side(*model_, definition, true, &deleted_solids_);
-  if (from_parts(definition.master_type))
-    interface.second = build_contact_side(*model_, definition, false, &deleted_solids_);
+  if (from_elements(definition.slave_type))
+    interface.first = build_contact_side(*model_, definition, true, &deleted_);
+  if (from_elements(definition.master_type))
+    interface.second = build_contact_side(*model_, definition, false, &deleted_);
   if (self) interface.self_topology = SelfContactTopology(interface.first);
   std::vector<double> initial(kind.n_pair_state);
   for (uint32_t v = 0; v < kind.n_pair_state; ++v) initial[v] = kind.pair_state[v].initial_value;

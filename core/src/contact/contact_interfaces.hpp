@@ -88,9 +88,9 @@ class ContactInterfaces {
   /// Slave nodes found behind a master segment at t = 0: "interface id: n nodes, deepest d".
   std::vector<std::string> initial_penetrations(const NodalVectors& position,
                                                 const std::vector<double>& mass);
-  /// Erosion (contact_erosion.cpp): the solids deleted since the last call (the events from
-  /// `erosions`' first unseen one on) leave the surfaces, and the faces they shared with the
-  /// remaining solids join them. Call before apply.
+  /// Erosion (contact_erosion.cpp): the solids and shells deleted since the last call (the events
+  /// from `erosions`' first unseen one on) leave the surfaces, and the faces the solids shared with
+  /// the remaining solids join them. Call before apply.
   void follow_erosion(const std::vector<ErosionEvent>& erosions);
 
  private:
@@ -129,9 +129,11 @@ class ContactInterfaces {
                 const NodalVectors& position, const NodalVectors& velocity, NodalVectors& force,
                 bool forces_wanted, double* deepest, size_t* n_penetrating);
 
-  /// Builds the part sides of `interface` again without the deleted solids, if a side covers one
-  /// of `eroded_parts` (the parts that lost solids this cycle); returns whether it did.
-  bool rebuild_sides(Interface& interface, const std::set<int64_t>& eroded_parts);
+  /// Builds the part and shell-set sides of `interface` again without the deleted solids and
+  /// shells, if a side covers one of `eroded_parts` (the parts that lost elements this cycle) or,
+  /// a shell set, one of `eroded_now.shells`; returns whether it did.
+  bool rebuild_sides(Interface& interface, const std::set<int64_t>& eroded_parts,
+                     const DeletedElements& eroded_now);
   /// Every node of every side (slave nodes and segment nodes), ascending and distinct.
   std::vector<int32_t> side_nodes() const;
 
@@ -146,7 +148,7 @@ class ContactInterfaces {
   NodalVectors previous_contact_force_;  // and of the previous one
   const Model* model_ = nullptr;
   size_t erosions_seen_ = 0;
-  std::set<int64_t> deleted_solids_;  // ids of the eroded solids
+  DeletedElements deleted_;  // ids of the eroded solids and shells
 };
 
 }  // namespace talus

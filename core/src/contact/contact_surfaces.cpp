@@ -53,6 +53,17 @@ std::set<int64_t> chosen_parts(const Model& model, const ContactDefinition& cont
   return parts;
 }
 
+/// A shell's nodes as a face key: sorted, a triangle's repeated node as -1.
+std::array<int32_t, 4> shell_key(const Model& model, const ElementDefinition& shell) {
+  std::array<int32_t, 4> key{};
+  for (size_t a = 0; a < 4; ++a)
+    key[a] = model.nodes.index(a < shell.node_ids.size() ? shell.node_ids[a] : shell.node_ids.back(),
+                               shell.location);
+  if (key[2] == key[3]) key[3] = -1;
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
 }  // namespace
 
 double contact_bulk_modulus(const MaterialDefinition& material, const SourceLocation& where) {
@@ -76,11 +87,14 @@ double contact_bulk_modulus(const MaterialDefinition& material, const SourceLoca
 }
 
 ContactSide build_contact_side(const Model& model, const ContactDefinition& contact, bool slave,
-                               const std::set<int64_t>* deleted_solids) {
+                               const DeletedElements* deleted) {
   const int64_t id = slave ? contact.slave_id : contact.master_id;
   const int type = slave ? contact.slave_type : contact.master_type;
+  const ShellContactThickness thickness =
+      slave ? ShellContactThickness{contact.slave_shell_thickness, contact.slave_thickness_scale}
+            : ShellContactThickness{contact.master_shell_thickness, contact.master_thickness_scale};
   ContactSide side;
-  if (type == 4) {  // a node set: nodes only
+  if (type == 4) {  // a node set: nodes only, with the thickness of a shell they are on
     for (int64_t node : model.node_set(id, contact.location).node_ids)
       side.nodes.push_back(model.nodes.index(node, contact.location));
     std::sort(side.nodes.begin(), side.nodes.end());
@@ -89,15 +103,16 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
     side.node_area.assign(side.nodes.size(), 0.0);
     side.node_element_volume.assign(side.nodes.size(), 0.0);
     side.node_max_diagonal.assign(side.nodes.size(), 0.0);
-    side.node_half_thickness.assign(side.nodes.size(), 0.0);
+    side.node_half_thickness = node_set_half_thickness(model, side.nodes, thickness);
     return side;
   }
-  const std::set<int64_t> parts = chosen_parts(model, contact, id, type);
+  // A shell set names shells, no parts: no solid faces.
+  const std::set<int64_t> parts = type == 1 ? std::set<int64_t>{} : chosen_parts(model, contact, id, type);
   // Every face of the chosen solids, keyed by its sorted nodes: a key seen once is exterior.
   std::map<std::array<int32_t, 4>, std::pair<int, ContactSegment>> faces;
   for (const ElementDefinition& element : model.solids) {
     if (!parts.count(element.part_id)) continue;
-    if (deleted_solids != nullptr && deleted_solids->count(element.id)) continue;  // eroded
+    if (deleted != nullptr && deleted->solids.count(element.id)) continue;  // eroded
     const auto part = model.parts.find(element.part_id);
     if (part == model.parts.end()) continue;  // skipped as unsupported
     std::vector<int32_t> nodes;
@@ -146,9 +161,13 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
     }
   }
   std::vector<ContactSegment> chosen;
+  std::map<std::array<int32_t, 4>, size_t> shell_of_key;  // a segment set's shells, found when needed
   if (type == 0) {
     // *SET_SEGMENT: each segment with the stiffness data of the solid face it is, turned to face
-    // out of its element (segment_orientation.hpp).
+    // out of its element (segment_orientation.hpp), or else the shell whose nodes it has. A
+    // segment that is both (a shell laid on a solid's face) is taken as the solid's face: its
+    // orientation and stiffness are the solid's, and a one-sided face is what a surface on a solid
+    // means.
     const auto set = model.segment_sets.find(id);
     if (set == model.segment_sets.end())
       throw InputError(contact.location,
@@ -160,29 +179,60 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
       if (face[2] == face[3]) key[3] = -1;
       std::sort(key.begin(), key.end());
       const auto found = faces.find(key);
-      if (found == faces.end())
-        throw InputError(set->second.location, "*SET_SEGMENT " + std::to_string(id) + ": segment " +
-                                                   std::to_string(nodes[0]) + " " + std::to_string(nodes[1]) +
-                                                   " " + std::to_string(nodes[2]) + " " +
-                                                   std::to_string(nodes[3]) +
-                                                   " is not a face of a solid element (shell segments are "
-                                                   "not supported yet)");
-      ContactSegment segment = found->second.second;
-      segment.nodes = oriented_segment(face, segment.nodes, found->second.first);  // out of its element
+      if (found != faces.end()) {  // a face of a solid, even where it is a shell's nodes as well
+        ContactSegment segment = found->second.second;
+        segment.nodes = oriented_segment(face, segment.nodes, found->second.first);  // out of its element
+        chosen.push_back(segment);
+        continue;
+      }
+      // A shell's mid-surface, whatever order and corner the segment starts from: the shell's
+      // segment (two-sided, so the order does not matter), with this side's contact thickness.
+      if (shell_of_key.empty())
+        for (size_t k = 0; k < model.shells.size(); ++k)
+          shell_of_key.try_emplace(shell_key(model, model.shells[k]), k);
+      const auto shell = shell_of_key.find(key);
+      ContactSegment segment;
+      if (shell == shell_of_key.end() ||
+          !make_shell_segment(model, contact, model.shells[shell->second], thickness, segment))
+        throw InputError(set->second.location,
+                         "*SET_SEGMENT " + std::to_string(id) + ": segment " + std::to_string(nodes[0]) +
+                             " " + std::to_string(nodes[1]) + " " + std::to_string(nodes[2]) + " " +
+                             std::to_string(nodes[3]) + " is neither a face of a solid element nor a shell");
       chosen.push_back(segment);
+    }
+  } else if (type == 1) {
+    // *SET_SHELL: those shells only, each checked to be one.
+    const auto set = model.shell_sets.find(id);
+    if (set == model.shell_sets.end())
+      throw InputError(contact.location, contact.keyword + ": " + (slave ? "SSTYP" : "MSTYP") +
+                                             " 1: shell set " + std::to_string(id) +
+                                             " is not defined (*SET_SHELL)");
+    if (set->second.element_ids.empty())
+      throw InputError(contact.location, contact.keyword + ": shell set " + std::to_string(id) + " (" +
+                                             set->second.location.to_string() + ") is empty");
+    std::map<int64_t, size_t> shell_of_id;
+    for (size_t k = 0; k < model.shells.size(); ++k) shell_of_id.try_emplace(model.shells[k].id, k);
+    for (int64_t element_id : set->second.element_ids) {
+      const auto shell = shell_of_id.find(element_id);
+      if (shell == shell_of_id.end())
+        throw InputError(contact.location, contact.keyword + ": shell set " + std::to_string(id) + " (" +
+                                               set->second.location.to_string() + ") names element " +
+                                               std::to_string(element_id) + ", which is not a shell");
+      if (deleted != nullptr && deleted->shells.count(element_id)) continue;  // eroded
+      ContactSegment segment;
+      if (make_shell_segment(model, contact, model.shells[shell->second], thickness, segment))
+        chosen.push_back(segment);
     }
   } else {
     for (const auto& [key, entry] : faces)
       if (entry.first == 1) chosen.push_back(entry.second);  // else shared by two elements: inside
-    const ShellContactThickness thickness =
-        slave ? ShellContactThickness{contact.slave_shell_thickness, contact.slave_thickness_scale}
-              : ShellContactThickness{contact.master_shell_thickness, contact.master_thickness_scale};
     if (thickness.given > 0.0 && !chosen.empty())
       throw InputError(contact.location, contact.keyword + ": " + (slave ? "SST" : "MST") +
                                              " (a contact thickness) is applied to shell segments only, "
                                              "and the side (id " +
                                              std::to_string(id) + ") has faces of solids");
-    add_shell_segments(model, contact, parts, thickness, chosen);
+    add_shell_segments(model, contact, parts, thickness, chosen,
+                       deleted != nullptr ? &deleted->shells : nullptr);
   }
   std::map<int32_t, size_t> first_segment_of_node;
   for (const ContactSegment& segment : chosen) {
@@ -190,7 +240,7 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
     for (int a = 0; a < segment.n_nodes; ++a)
       first_segment_of_node.try_emplace(segment.nodes[static_cast<size_t>(a)], side.segments.size() - 1);
   }
-  if (side.segments.empty() && deleted_solids == nullptr)  // all eroded: an empty side
+  if (side.segments.empty() && deleted == nullptr)  // all eroded: an empty side
     throw InputError(contact.location, contact.keyword + ": the " + (slave ? "slave" : "master") +
                                            " side (id " + std::to_string(id) +
                                            ") has no solid or shell elements, so no surface");

@@ -41,14 +41,23 @@ struct ContactSide {
   std::vector<double> node_max_diagonal, node_half_thickness;
 };
 
-/// The side a contact card names: SSTYP/MSTYP 2 (part set), 3 (part), 5 (all parts) give the
-/// exterior faces of those parts' solids and their shells (shell_segments.hpp); 4 (node set,
-/// slave side only) gives nodes only.
-/// Throws InputError at the card for a set or part that does not exist or has no solids or shells.
-/// `deleted_solids` (element ids, or null): solids left out, as eroded; the faces they shared with
-/// the others become exterior (contact_erosion.cpp).
+/// Elements deleted by erosion, by family (contact_erosion.cpp): a solid and a shell may have the
+/// same id, so they are told apart by their part (a part is all solids or all shells).
+struct DeletedElements {
+  std::set<int64_t> solids, shells;  ///< element ids
+};
+
+/// The side a contact card names (LS-DYNA's SSTYP/MSTYP codes): 2 (part set), 3 (part), 5 (all
+/// parts) give the exterior faces of those parts' solids and their shells (shell_segments.hpp);
+/// 1 (shell element set, *SET_SHELL) gives those shells only; 0 (*SET_SEGMENT) its segments, each
+/// a face of a solid or a shell; 4 (node set, slave side only) gives nodes only, each with half
+/// the contact thickness of a shell it is on (node_set_half_thickness in shell_segments.hpp).
+/// Throws InputError at the card for a set or part that does not exist or has no solids or shells,
+/// and for a shell set that is empty or names an element that is not a shell.
+/// `deleted` (or null): solids and shells left out, as eroded; the faces the solids shared with
+/// the others become exterior (contact_erosion.cpp). A side left empty by them is no error.
 ContactSide build_contact_side(const Model& model, const ContactDefinition& contact, bool slave,
-                               const std::set<int64_t>* deleted_solids = nullptr);
+                               const DeletedElements* deleted = nullptr);
 
 /// The bulk modulus of a material for the penalty stiffness: its K or BULK parameter, else
 /// E / (3 (1 - 2 nu)) from E (or YM, *MAT_NULL's) and nu (or PR). Throws InputError at `where` when it has

@@ -26,9 +26,23 @@ struct ShellContactThickness {
   double scale = 1.0;  ///< SFST / SFMT
 };
 
-/// Appends a segment for every shell of `parts` (see above) to `segments`.
+/// The segment of one shell (above). Returns false, leaving `segment` as it was, when the shell's
+/// part or section is not in the model (skipped as unsupported; the element's reader reports it).
+/// Throws InputError at the element for a shell without thickness.
+bool make_shell_segment(const Model& model, const ContactDefinition& contact, const ElementDefinition& shell,
+                        const ShellContactThickness& thickness, ContactSegment& segment);
+
+/// Appends a segment for every shell of `parts` (see above) to `segments`, but for the shells in
+/// `deleted_shells` (element ids, or null: none), eroded (contact_erosion.cpp).
 /// Throws InputError at the element for a shell without thickness.
 void add_shell_segments(const Model& model, const ContactDefinition& contact, const std::set<int64_t>& parts,
-                        const ShellContactThickness& thickness, std::vector<ContactSegment>& segments);
+                        const ShellContactThickness& thickness, std::vector<ContactSegment>& segments,
+                        const std::set<int64_t>* deleted_shells = nullptr);
+
+/// A node-set slave side (SSTYP 4): per node of `nodes` (model node indices), half its contact
+/// thickness. SST / 2 where SST > 0 (it replaces the shells'); else half of SFST times the
+/// thickness of the first shell, in model order, the node belongs to; 0 for a node on no shell.
+std::vector<double> node_set_half_thickness(const Model& model, const std::vector<int32_t>& nodes,
+                                            const ShellContactThickness& thickness);
 
 }  // namespace talus

@@ -31,6 +31,8 @@ void add_rigid_body_cards(HandlerTable& table);  // *MAT_RIGID, rigid-body const
 /// *CONTROL_CONTACT (control_contact_cards.cpp) and *SET_SEGMENT (segment_set_cards.cpp).
 void add_control_contact_cards(HandlerTable& table);
 void add_segment_set_cards(HandlerTable& table);
+/// *SET_SHELL and *SET_SHELL_LIST (element_set_cards.cpp).
+void add_element_set_cards(HandlerTable& table);
 
 /// Checks the part references of rigid-body cards once the whole deck is read.
 void check_rigid_body_references(const Model& model);

@@ -52,16 +52,18 @@ int parameter_index(const talus_contact_kind& kind, const char* name) {
   return -1;
 }
 
+/// SSTYP or MSTYP: LS-DYNA's codes 0 (segment set), 1 (shell element set, *SET_SHELL), 2 (part
+/// set), 3 (part), 4 (node set, slave side only), 5 (all parts); 6 and 7 (part sets left out,
+/// branches) are refused.
 int read_side_type(FieldReader& fields, const KeywordBlock& block, const char* name, bool slave) {
   const int type = fields.next_int32(10, 0, name);
-  const bool supported = type == 0 || type == 2 || type == 3 || type == 5 || (slave && type == 4);
+  const bool supported = (type >= 0 && type <= 3) || type == 5 || (slave && type == 4);
   if (!supported)
-    throw InputError(
-        fields.last_location(),
-        "*" + block.name + ": " + name + " = " + std::to_string(type) +
-            (type == 1 ? " (a shell element set)" : "") +
-            " is not supported yet; give 0 (segment set), 2 (part set), 3 (part), 5 (all parts)" +
-            (slave ? " or 4 (node set)" : ""));
+    throw InputError(fields.last_location(),
+                     "*" + block.name + ": " + name + " = " + std::to_string(type) +
+                         " is not supported yet; give 0 (segment set), 1 (shell element set), 2 (part set), "
+                         "3 (part), 5 (all parts)" +
+                         (slave ? " or 4 (node set)" : ""));
   return type;
 }
 

@@ -21,6 +21,7 @@ const cards::HandlerTable& core_handlers() {
     cards::add_control_cards(table);
     cards::add_control_contact_cards(table);
     cards::add_segment_set_cards(table);
+    cards::add_element_set_cards(table);
     cards::add_rigid_body_cards(table);
     cards::add_cross_section_cards(table);
     cards::add_mass_cards(table);

@@ -211,9 +211,12 @@ TEST(PenaltyContact, InclinedPlaneSticksBelowTheFrictionAngleAndSlidesAbove) {
 /// t = 2 mm, E = 2 GPa) from above (direction -1) or below (+1), 0.5 mm short of the plate's
 /// contact surface, which lies `offset` from the mid-surface z = 0 on both sides. Returns the
 /// closest its facing nodes came to the mid-surface; `rebound` gets the block's momentum at the
-/// end over its momentum at the start.
+/// end over its momentum at the start. `side_card` (empty: slave part 1, master part 2) is the
+/// contact's card 1, `extra_cards` are added to the deck (the sets it names). The plate's shells
+/// are 1001 + i + 4 j (i along x, j along y), its nodes 1001 + i + 5 j.
 double closest_approach_to_shell(double direction, double offset, const std::string& third_card,
-                                 double* rebound) {
+                                 double* rebound, const std::string& side_card = "",
+                                 const std::string& extra_cards = "") {
   const double size = 10.0, speed = 1.0, end_time = 0.9;
   BoxMesh block;
   block.nx = block.ny = block.nz = 2;
@@ -242,8 +245,9 @@ double closest_approach_to_shell(double direction, double offset, const std::str
       card({"2", "1e-5", "2.0", "0.3"}) + node_set_cards(2, plate_nodes) + "*BOUNDARY_SPC_SET\n" +
       card({"2", "0", "1", "1", "1", "1", "1", "1"}) +
       node_set_cards(1, block.nodes_where([](int, int, int) { return true; })) + "*INITIAL_VELOCITY\n" +
-      card({"1"}) + card({"0", "0", number(direction * speed)}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" +
-      card({"1"}) + card({"1", "2", "3", "3"}) + card({"0"}) + third_card + "*END\n";
+      card({"1"}) + card({"0", "0", number(direction * speed)}) + extra_cards +
+      "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      (side_card.empty() ? card({"1", "2", "3", "3"}) : side_card) + card({"0"}) + third_card + "*END\n";
   auto run = prepare_run(deck);
   const int facing_layer = direction < 0.0 ? 0 : 2;
   std::vector<size_t> facing, all;
@@ -294,6 +298,66 @@ TEST(PenaltyContact, ShellContactThicknessFromMstAndSfmt) {
   const double scaled = closest_approach_to_shell(1.0, 2.0, card({"1", "1", "0", "0", "1", "2"}), &rebound);
   EXPECT_GT(scaled, 2.0 - 0.1);
   EXPECT_LT(scaled, 2.0);
+}
+
+/// The plate's shells (i, j) of i_range x j_range as *SET_SHELL_LIST `id` (8 ids a line).
+std::string plate_shell_set(int64_t id, int i_from, int i_to, int j_from, int j_to) {
+  std::vector<std::string> ids;
+  for (int j = j_from; j <= j_to; ++j)
+    for (int i = i_from; i <= i_to; ++i) ids.push_back(integer(1001 + i + 4 * j));
+  std::string text = "*SET_SHELL_LIST\n" + card({integer(id)});
+  for (size_t k = 0; k < ids.size(); k += 8)
+    text += card(
+        std::vector<std::string>(ids.begin() + static_cast<std::ptrdiff_t>(k),
+                                 ids.begin() + static_cast<std::ptrdiff_t>(std::min(k + 8, ids.size()))));
+  return text;
+}
+
+// SSTYP/MSTYP 1: a *SET_SHELL_LIST of the four shells under the block (of the plate's sixteen) is
+// the master side: it stops the block at their contact surface from either side, as the plate
+// part does (the bounds of ShellSegmentsAreTwoSidedWithHalfTheThicknessAsOffset: the shells are
+// the same, so is the penalty). Without SSTYP 1 the card is refused.
+TEST(PenaltyContact, ShellSetAsMasterSideIsTwoSidedWithItsThickness) {
+  for (const double direction : {-1.0, 1.0}) {
+    double rebound = 0.0;
+    const double closest = closest_approach_to_shell(
+        direction, 1.0, card({"1"}), &rebound, card({"1", "7", "3", "1"}), plate_shell_set(7, 1, 2, 1, 2));
+    EXPECT_GT(closest, 1.0 - 0.1);
+    EXPECT_LT(closest, 1.0);
+    EXPECT_LT(rebound, -0.5);
+  }
+  // MST replaces the shells' own thickness on a shell set too (offset 1.5 mm).
+  double rebound = 0.0;
+  const double given = closest_approach_to_shell(-1.0, 1.5, card({"1", "1", "0", "3"}), &rebound,
+                                                 card({"1", "7", "3", "1"}), plate_shell_set(7, 0, 3, 0, 3));
+  EXPECT_GT(given, 1.5 - 0.1);
+  EXPECT_LT(given, 1.5);
+}
+
+// A shell set that is not defined, is empty or names a solid: refused at the contact card, naming
+// the set and the element.
+TEST(PenaltyContact, ShellSetSidesThatAreNoShellsAreRefused) {
+  const auto message = [](const std::string& side_card, const std::string& sets) {
+    try {
+      double rebound = 0.0;
+      closest_approach_to_shell(-1.0, 1.0, card({"1"}), &rebound, side_card, sets);
+    } catch (const talus::InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string undefined = message(card({"1", "8", "3", "1"}), "");
+  EXPECT_NE(undefined.find("shell set 8 is not defined"), std::string::npos) << undefined;
+  EXPECT_NE(undefined.find("test.k:"), std::string::npos) << undefined;
+  // Element 1 is a hexahedron of the block (the slave side as SSTYP 1).
+  const std::string solid =
+      message(card({"7", "2", "1", "3"}), "*SET_SHELL_LIST\n" + card({"7"}) + card({"1001", "1"}));
+  EXPECT_NE(solid.find("shell set 7"), std::string::npos) << solid;
+  EXPECT_NE(solid.find("element 1,"), std::string::npos) << solid;
+  EXPECT_NE(solid.find("not a shell"), std::string::npos) << solid;
+  const std::string empty = message(card({"1", "7", "3", "1"}), "*SET_SHELL\n" + card({"7"}));
+  EXPECT_NE(empty.find("shell set 7"), std::string::npos) << empty;
+  EXPECT_NE(empty.find("is empty"), std::string::npos) << empty;
 }
 
 /// Contact with eroding solids (plugins/contact/README.md, "Erosion"): a stiff projectile (8 x 8 x

@@ -291,6 +291,35 @@ TEST(SingleSurfaceContact, FoldingShellStripDoesNotPassThroughItself) {
   EXPECT_LT(folded.energy_error, 0.02);
 }
 
+/// *SET_SHELL_LIST 9 of the strip's shells 1 .. 160 whose column i (along the strip) is in
+/// [i_from, i_to].
+std::string strip_shell_set(int i_from, int i_to) {
+  std::string text = "*SET_SHELL_LIST\n" + card({"9"});
+  std::vector<std::string> ids;
+  for (int j = 0; j < strip_ny; ++j)
+    for (int i = i_from; i <= i_to; ++i) ids.push_back(integer(1 + i + strip_nx * j));
+  for (size_t k = 0; k < ids.size(); k += 8)
+    text += card(
+        std::vector<std::string>(ids.begin() + static_cast<std::ptrdiff_t>(k),
+                                 ids.begin() + static_cast<std::ptrdiff_t>(std::min(k + 8, ids.size()))));
+  return text;
+}
+
+// SSTYP 1 on the single surface card: the strip's shells as a *SET_SHELL_LIST, both halves (the
+// bounds of the test above), and the side is those shells only: a set of the held half alone
+// leaves the thrown half out of the contact, and it passes through (the bounds of the test below).
+TEST(SingleSurfaceContact, FoldingShellStripAsAShellSet) {
+  const FoldingStripRun folded =
+      run_folding_strip(strip_shell_set(0, strip_nx - 1) + strip_single_surface(card({"9", "", "1"})));
+  EXPECT_EQ(folded.side_type, 1);
+  EXPECT_GT(folded.closest, 0.5 * strip_thickness);
+  EXPECT_LT(folded.energy_error, 0.02);
+  const FoldingStripRun held_only =
+      run_folding_strip(strip_shell_set(0, strip_nx / 2 - 1) + strip_single_surface(card({"9", "", "1"})));
+  EXPECT_LT(held_only.closest, 0.25 * strip_thickness);
+  EXPECT_LT(held_only.lowest_tip, -strip_thickness);
+}
+
 // The check can fail: without the contact the thrown part swings on through the held one (the
 // same measure comes within a quarter thickness of a far mid-surface, and the tip ends below it).
 TEST(SingleSurfaceContact, FoldingShellStripWithoutContactPassesThroughItself) {
