@@ -360,6 +360,45 @@ TEST(PenaltyContact, ShellSetSidesThatAreNoShellsAreRefused) {
   EXPECT_NE(empty.find("is empty"), std::string::npos) << empty;
 }
 
+/// *SET_SEGMENT 5 of the plate's 16 shells, each listed from another corner and every other one
+/// clockwise (a shell's segment is two-sided: the order must not matter).
+std::string plate_segment_set() {
+  std::string text = "*SET_SEGMENT\n" + card({"5"});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = 1001 + i + 5 * j;
+      std::array<int, 4> corners{n, n + 1, n + 6, n + 5};
+      std::rotate(corners.begin(), corners.begin() + (i + j) % 4, corners.end());
+      if ((i + j) % 2 == 1) std::reverse(corners.begin(), corners.end());
+      text += card({integer(corners[0]), integer(corners[1]), integer(corners[2]), integer(corners[3])});
+    }
+  return text;
+}
+
+// *SET_SEGMENT on shells (MSTYP 0): each segment is its shell's, two-sided with the shell's
+// thickness, and stops the block as the plate part does (the bounds of
+// ShellSegmentsAreTwoSidedWithHalfTheThicknessAsOffset). Before, such a set was refused.
+TEST(PenaltyContact, SegmentSetOnShellsIsTwoSidedWithTheShellsThickness) {
+  for (const double direction : {-1.0, 1.0}) {
+    double rebound = 0.0;
+    const double closest = closest_approach_to_shell(direction, 1.0, card({"1"}), &rebound,
+                                                     card({"1", "5", "3", "0"}), plate_segment_set());
+    EXPECT_GT(closest, 1.0 - 0.1);
+    EXPECT_LT(closest, 1.0);
+    EXPECT_LT(rebound, -0.5);
+  }
+  // A segment that is neither a solid's face nor a shell (three corners of a shell): refused.
+  try {
+    double rebound = 0.0;
+    closest_approach_to_shell(-1.0, 1.0, card({"1"}), &rebound, card({"1", "5", "3", "0"}),
+                              "*SET_SEGMENT\n" + card({"5"}) + card({"1001", "1002", "1007"}));
+    ADD_FAILURE() << "no error";
+  } catch (const talus::InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("neither a face of a solid element nor a shell"), std::string::npos) << message;
+  }
+}
+
 /// Contact with eroding solids (plugins/contact/README.md, "Erosion"): a stiff projectile (8 x 8 x
 /// 4 mm, 2 x 2 x 1 elements, E = 21 GPa, 7.85 g/cm^3, 2.0 g) at 10 mm/ms onto a block of 4 x 4 x 4
 /// elements of 5 mm, fixed at its base: the top layer (part 2) is *MAT_NULL (no stress; YM = 1 GPa
