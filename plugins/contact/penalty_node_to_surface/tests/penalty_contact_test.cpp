@@ -399,6 +399,81 @@ TEST(PenaltyContact, SegmentSetOnShellsIsTwoSidedWithTheShellsThickness) {
   }
 }
 
+/// SST for a node-set slave side (SSTYP 4): a plate of 2 x 2 shells (10 x 10 mm, t = 2 mm,
+/// E = 2 GPa, 1e-5 kg/mm^3: 2.0 g) given as the node set of its nodes falls under a body load of
+/// 1 mm/ms^2 onto a fixed block (20 x 20 x 10 mm, 4 x 4 x 2 hexahedra, E = 1 GPa, part 1, the master
+/// side), from 0.05 mm above where its contact surface should touch, `expected_half` over the
+/// block's top face. VDC 20 % damps the bounce. Returns the mean and the largest deviation from
+/// `expected_half` of the plate nodes' heights over the block's top face (z = 10 mm) at the end,
+/// at rest. `third_card` is the contact's card 3 (SFS SFM SST MST SFST SFMT).
+std::pair<double, double> node_set_plate_rest_gap(double expected_half, const std::string& third_card) {
+  const double end_time = 3.0, top = 10.0;
+  BoxMesh block;
+  block.nx = block.ny = 4;
+  block.nz = 2;
+  block.size = {20.0, 20.0, top};
+  std::string plate = "*NODE\n";
+  char line[160];
+  std::vector<int64_t> plate_nodes;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) {
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", 1001 + i + 3 * j, 5.0 + 5.0 * i,
+                    5.0 + 5.0 * j, top + expected_half + 0.05);
+      plate += line;
+      plate_nodes.push_back(1001 + i + 3 * j);
+    }
+  plate += "*ELEMENT_SHELL\n";
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int n = 1001 + i + 3 * j;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 2 * j, 2, n, n + 1, n + 4, n + 3);
+      plate += line;
+    }
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({number(end_time)}) + block.cards() + plate +
+      elastic_part_cards(1e-6, 1.0, 0.3) + "*PART\nplate\n" + card({"2", "2", "2"}) + "*SECTION_SHELL\n" +
+      card({"2", "2", "0.833333", "2"}) + card({"2.0"}) + "*MAT_ELASTIC\n" +
+      card({"2", "1e-5", "2.0", "0.3"}) +
+      node_set_cards(1, block.nodes_where([](int, int, int) { return true; })) + "*BOUNDARY_SPC_SET\n" +
+      card({"1", "0", "1", "1", "1"}) + node_set_cards(3, plate_nodes) +
+      curve_cards(1, {{0.0, 1.0}, {1e4, 1.0}}) + "*LOAD_BODY_Z\n" + card({"1", "1.0"}) +
+      "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) + card({"3", "1", "4", "3"}) +
+      card({"0", "0", "0", "0", "20"}) + third_card + "*END\n";
+  auto run = prepare_run(deck);
+  const auto summary = run.solver->run();
+  EXPECT_EQ(summary.termination, "normal") << summary.reason;
+  double sum = 0.0, largest = 0.0;
+  for (int64_t id : plate_nodes) {
+    const auto k = static_cast<size_t>(run.model->nodes.index_of_id.at(id));
+    const double deviation = run.solver->positions()[2][k] - top - expected_half;
+    sum += deviation;
+    largest = std::max(largest, std::fabs(deviation));
+  }
+  const double mean = sum / static_cast<double>(plate_nodes.size());
+  std::printf(
+      "node-set plate at rest on a block, half thickness %.2f mm: mean deviation %.2e mm, largest %.2e mm\n",
+      expected_half, mean, largest);
+  return {mean, largest};
+}
+
+// A node-set slave side takes the contact thickness of the shells its nodes are on: the plate comes
+// to rest with its mid-surface half the contact thickness over the block (t / 2 = 1 mm; SFST = 1.5:
+// 1.5 mm; SST = 4 mm, which replaces it: 2 mm). Before, the node set had no thickness and the
+// plate came to rest on the block (deviation -1 mm and more). Tolerance 0.01 mm: the weight
+// presses the block's penalty springs (0.1 K A^2 / V = 0.42 kN/mm per node) by at most 5e-4 kN /
+// 0.42 kN/mm = 1.2e-3 mm (the centre node, 0.5 g), and VDC 20 % damps the landing at 0.32 mm/ms
+// (amplitude v / omega = 0.011 mm, omega = sqrt(k / m) = 29 rad/ms) by exp(-0.2 omega t) = 1e-7 by 3 ms.
+TEST(PenaltyContact, NodeSetSlaveRestsHalfItsShellsContactThicknessAway) {
+  for (const auto& [half, third_card] :
+       std::vector<std::pair<double, std::string>>{{1.0, card({"1"})},
+                                                   {1.5, card({"1", "1", "0", "0", "1.5"})},
+                                                   {2.0, card({"1", "1", "4.0", "0", "1.5"})}}) {
+    const auto [mean, largest] = node_set_plate_rest_gap(half, third_card);
+    EXPECT_NEAR(mean, 0.0, 0.01);
+    EXPECT_LT(largest, 0.01);
+  }
+}
+
 /// Contact with eroding solids (plugins/contact/README.md, "Erosion"): a stiff projectile (8 x 8 x
 /// 4 mm, 2 x 2 x 1 elements, E = 21 GPa, 7.85 g/cm^3, 2.0 g) at 10 mm/ms onto a block of 4 x 4 x 4
 /// elements of 5 mm, fixed at its base: the top layer (part 2) is *MAT_NULL (no stress; YM = 1 GPa
