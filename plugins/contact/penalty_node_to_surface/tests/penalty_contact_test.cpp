@@ -558,6 +558,131 @@ TEST(PenaltyContact, WithoutTheExposedFacesTheProjectileEntersTheBlock) {
   EXPECT_GT(deepest, 2.0);
 }
 
+/// Contact with eroding shells (plugins/contact/README.md, "Erosion"): a plate of 8 x 4 shells of
+/// 5 mm (40 x 20 mm, t = 1 mm, z = 0, NIP 2), its edges held, of an aluminium-like E = 70 GPa,
+/// 2.7 g/cm^3: the 2 x 2 shells at x, y in 5..15 mm (part 2) are *MAT_024 with SIGY = 20 MPa,
+/// ETAN = 0 and FAIL = `failure_strain` (0: none), the others (part 3) elastic. Two steel
+/// projectiles (6 x 6 x 4 mm, 2 x 2 x 1 hexahedra, 1.13 g each) fly at 30 mm/ms onto it from
+/// 0.5 mm above its contact surface: A (part 1) over the eroding shells, B (part 4) over elastic
+/// ones at x = 27..33 mm. The sides are part sets: slave {1, 4}, master {2, 3}. TSSFAC 0.6: the
+/// one element thick projectiles' breathing mode (see the eroding-layer test).
+struct ShellPlateErosion {
+  double a_bottom = 0.0;  ///< z of A's bottom centre node at the end
+  double a_speed = 0.0;   ///< A's z momentum at the end over its initial one
+  /// A's z momentum at the end over its momentum the cycle after the last shell eroded
+  double a_after_erosion = 0.0;
+  double b_momentum = 0.0;  ///< B's z momentum at the end over its initial one (< 0: bounced)
+  double b_closest = 1e30;  ///< smallest height of B's bottom centre node over the plate node under it
+  size_t eroded = 0;
+};
+
+/// `shell_set_master`: the master side is *SET_SHELL_LIST 3 of the plate's 32 shells (MSTYP 1).
+ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shell_set_master) {
+  const double speed = 30.0, end_time = 0.6, offset = 0.5;
+  BoxMesh a, b;
+  a.nx = a.ny = 2;
+  a.size = {6.0, 6.0, 4.0};
+  a.origin = {7.0, 7.0, offset + 0.5};
+  b = a;
+  b.first_node = 101;
+  b.first_element = 101;
+  b.part = 4;
+  b.origin = {27.0, 7.0, offset + 0.5};
+  std::string plate = "*NODE\n";
+  char line[160];
+  std::vector<int64_t> edge;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 8; ++i) {
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", 1001 + i + 9 * j, 5.0 * i, 5.0 * j, 0.0);
+      plate += line;
+      if (i == 0 || i == 8 || j == 0 || j == 4) edge.push_back(1001 + i + 9 * j);
+    }
+  plate += "*ELEMENT_SHELL\n";
+  std::string shell_set = "*SET_SHELL_LIST\n" + card({"3"});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const int n = 1001 + i + 9 * j;
+      shell_set += card({integer(1001 + i + 8 * j)});  // one id a line
+      const int part = (i == 1 || i == 2) && (j == 1 || j == 2) ? 2 : 3;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 8 * j, part, n, n + 1, n + 10,
+                    n + 9);
+      plate += line;
+    }
+  std::vector<int64_t> projectiles = a.nodes_where([](int, int, int) { return true; });
+  for (int64_t id : b.nodes_where([](int, int, int) { return true; })) projectiles.push_back(id);
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({number(end_time)}) + "*CONTROL_TIMESTEP\n" +
+      card({"0.0", "0.6"}) + a.cards() + b.cards() + plate + elastic_part_cards(7.85e-6, 210.0, 0.3) +
+      "*PART\nprojectile B\n" + card({"4", "1", "1"}) + "*PART\neroding shells\n" + card({"2", "2", "2"}) +
+      "*PART\nelastic shells\n" + card({"3", "2", "3"}) + "*SECTION_SHELL\n" +
+      card({"2", "2", "0.833333", "2"}) + card({"1.0"}) + "*MAT_PIECEWISE_LINEAR_PLASTICITY\n" +
+      card({"2", "2.7e-6", "70.0", "0.3", "0.02", "0.0", number(failure_strain)}) + "*MAT_ELASTIC\n" +
+      card({"3", "2.7e-6", "70.0", "0.3"}) + "*SET_PART_LIST\n" + card({"1"}) + card({"1", "4"}) +
+      "*SET_PART_LIST\n" + card({"2"}) + card({"2", "3"}) + node_set_cards(1, projectiles) +
+      "*INITIAL_VELOCITY\n" + card({"1"}) + card({"0", "0", number(-speed)}) + node_set_cards(2, edge) +
+      "*BOUNDARY_SPC_SET\n" + card({"2", "0", "1", "1", "1", "1", "1", "1"}) +
+      (shell_set_master ? shell_set : "") + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      card({"1", shell_set_master ? "3" : "2", "2", shell_set_master ? "1" : "2"}) + card({"0"}) +
+      card({"1"}) + "*END\n";
+  auto run = prepare_run(deck);
+  const auto index = [&](int64_t id) { return static_cast<size_t>(run.model->nodes.index_of_id.at(id)); };
+  const size_t a_bottom = index(a.node_id(1, 1, 0)), b_bottom = index(b.node_id(1, 1, 0));
+  const size_t under_b = index(1001 + 6 + 9 * 2);  // the plate node at (30, 10)
+  const auto momentum = [&](const BoxMesh& mesh) {
+    double sum = 0.0;
+    for (int64_t id : mesh.nodes_where([](int, int, int) { return true; }))
+      sum += run.solver->nodal_mass()[index(id)] * run.solver->velocities()[2][index(id)];
+    return sum;
+  };
+  const double a_start = momentum(a), b_start = momentum(b);
+  ShellPlateErosion result;
+  size_t eroded_before = 0;
+  double a_at_erosion = 0.0;
+  while (run.solver->time() < end_time - 1e-9) {
+    run.solver->step();
+    const auto& z = run.solver->positions()[2];
+    result.b_closest = std::min(result.b_closest, z[b_bottom] - z[under_b]);
+    if (run.solver->erosions().size() > eroded_before)
+      a_at_erosion = 0.0;  // an erosion this cycle: measure from the next one
+    else if (a_at_erosion == 0.0 && eroded_before > 0)
+      a_at_erosion = momentum(a);
+    eroded_before = run.solver->erosions().size();
+  }
+  result.a_after_erosion = a_at_erosion != 0.0 ? momentum(a) / a_at_erosion : 0.0;
+  result.a_bottom = run.solver->positions()[2][a_bottom];
+  result.a_speed = momentum(a) / a_start;
+  result.b_momentum = momentum(b) / b_start;
+  result.eroded = run.solver->erosions().size();
+  std::printf(
+      "projectiles on a shell plate (%s, FAIL %.3g): %zu shells eroded; A: bottom at z = %.2f mm, momentum "
+      "%.2f of the initial, %.6f of that after the erosion; B: momentum %.2f of the initial, closest %.3f mm "
+      "over the plate\n",
+      shell_set_master ? "master a shell set" : "master a part set", failure_strain, result.eroded,
+      result.a_bottom, result.a_speed, result.a_after_erosion, result.b_momentum, result.b_closest);
+  return result;
+}
+
+// The four shells under A fail and leave the master side; A goes on through the hole, which is
+// 2 mm wider than A on every side, touched by nothing: its momentum from the cycle after the last
+// erosion to the end is unchanged (only contact forces act on it; 1e-6 relative for round-off),
+// and its bottom ends 5 mm below the plate (it moves on at 0.42 of its speed, 12.6 mm/ms, after
+// pushing the shells through 2 % strain and more). When the deleted shells stayed on the surface
+// (checked by leaving them there), A bounced back: bottom at z = +4.3 mm, momentum -0.23 of the
+// initial. B, over the elastic shells, which stay, bounces back (the momentum turns) without
+// reaching the plate's mid-surface under it.
+// The same with the plate given as a shell set (MSTYP 1): that side is rebuilt too.
+TEST(PenaltyContact, ErodedShellsLeaveTheSurfaceAndTheOthersStillPush) {
+  for (const bool shell_set_master : {false, true}) {
+    const ShellPlateErosion eroding = projectiles_on_eroding_shells(0.05, shell_set_master);
+    EXPECT_EQ(eroding.eroded, 4u);  // the four shells under A, none of the elastic ones
+    EXPECT_LT(eroding.a_bottom, -5.0);
+    EXPECT_GT(eroding.a_speed, 0.0);
+    EXPECT_NEAR(eroding.a_after_erosion, 1.0, 1e-6);
+    EXPECT_LT(eroding.b_momentum, 0.0);
+    EXPECT_GT(eroding.b_closest, 0.0);
+  }
+}
+
 TEST(PenaltyContact, UnsupportedFieldsAreRefusedByName) {
   BoxMesh a, b;
   b.first_node = 101;
