@@ -666,11 +666,11 @@ ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shel
 // 2 mm wider than A on every side, touched by nothing: its momentum from the cycle after the last
 // erosion to the end is unchanged (only contact forces act on it; 1e-6 relative for round-off),
 // and its bottom ends 5 mm below the plate (it moves on at 0.42 of its speed, 12.6 mm/ms, after
-// pushing the shells through 2 % strain and more). When the deleted shells stayed on the surface
-// (checked by leaving them there), A bounced back: bottom at z = +4.3 mm, momentum -0.23 of the
-// initial. B, over the elastic shells, which stay, bounces back (the momentum turns) without
-// reaching the plate's mid-surface under it.
-// The same with the plate given as a shell set (MSTYP 1): that side is rebuilt too.
+// straining the shells to FAIL = 5 % plastic strain at both points through the thickness). When the deleted
+// shells stayed on the surface (checked by leaving them there), A bounced back: bottom at z = +4.3 mm,
+// momentum -0.23 of the initial. B, over the elastic shells, which stay, bounces back (the momentum turns)
+// without reaching the plate's mid-surface under it. The same with the plate given as a shell set (MSTYP 1):
+// that side is rebuilt too.
 TEST(PenaltyContact, ErodedShellsLeaveTheSurfaceAndTheOthersStillPush) {
   for (const bool shell_set_master : {false, true}) {
     const ShellPlateErosion eroding = projectiles_on_eroding_shells(0.05, shell_set_master);
@@ -681,6 +681,88 @@ TEST(PenaltyContact, ErodedShellsLeaveTheSurfaceAndTheOthersStillPush) {
     EXPECT_LT(eroding.b_momentum, 0.0);
     EXPECT_GT(eroding.b_closest, 0.0);
   }
+}
+
+// Erosion rebuilds only the interfaces whose parts lost elements (contact_erosion.cpp): a
+// rebuild renumbers the segments and forgets the shell sides held per pair (shell_sides.hpp).
+// Interface 1: a block (part 1, 10 x 10 x 5 mm, 2 x 2 x 1 hexahedra) is moved by a prescribed
+// displacement from 0.5 mm above the contact surface of a held shell plate (part 2, 20 x 20 mm,
+// 4 x 4 shells, t = 2 mm: offset 1 mm) to 0.3 mm past its mid-surface (by t = 1 ms, then held):
+// inside the contact band, where the side its bottom nodes came from (above) holds, so the plate
+// pushes the block up. Interface 2, 40 mm away: the block against a *MAT_NULL hexahedron (part 3,
+// CEROD 0.98), which a prescribed displacement of its top compresses from t = 1.2 ms: it erodes
+// (V/V0 < 0.98) at about 1.25 ms and interface 2 is rebuilt. Interface 1 must keep its held
+// side: the plate goes on pushing the block up (+z) to the end. Had interface 1 been rebuilt too
+// (checked by rebuilding every interface), its bottom nodes would take the geometric side, below
+// the mid-surface, and be pulled down (slave fz < 0) from the erosion on. Measured: the smallest
+// slave fz after the erosion is +0.975 kN; with every interface rebuilt, -0.525 kN.
+TEST(PenaltyContact, ErosionElsewhereKeepsTheShellSidesOfAnInterfaceItDoesNotTouch) {
+  const double end_time = 1.6;
+  BoxMesh block, eroding;
+  block.nx = block.ny = 2;
+  block.size = {10.0, 10.0, 5.0};
+  block.origin = {5.0, 5.0, 1.5};
+  eroding.size = {5.0, 5.0, 5.0};
+  eroding.origin = {60.0, 0.0, 0.0};
+  eroding.first_node = 201;
+  eroding.first_element = 201;
+  eroding.part = 3;
+  std::string plate = "*NODE\n";
+  char line[160];
+  std::vector<int64_t> plate_nodes;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) {
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", 1001 + i + 5 * j, 5.0 * i, 5.0 * j, 0.0);
+      plate += line;
+      plate_nodes.push_back(1001 + i + 5 * j);
+    }
+  plate += "*ELEMENT_SHELL\n";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = 1001 + i + 5 * j;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 4 * j, 2, n, n + 1, n + 6, n + 5);
+      plate += line;
+    }
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({number(end_time)}) + "*DATABASE_GLSTAT\n" + card({"0.01"}) +
+      block.cards() + eroding.cards() + plate + elastic_part_cards(1e-6, 0.2, 0.3) + "*PART\nplate\n" +
+      card({"2", "2", "2"}) + "*SECTION_SHELL\n" + card({"2", "2", "0.833333", "2"}) + card({"2.0"}) +
+      "*MAT_ELASTIC\n" + card({"2", "1e-5", "2.0", "0.3"}) + "*PART\neroding\n" + card({"3", "1", "3"}) +
+      "*MAT_NULL\n" + card({"3", "1e-6", "0", "0", "0", "0.98", "1.0", "0.3"}) +
+      node_set_cards(2, plate_nodes) +
+      node_set_cards(3, eroding.nodes_where([](int, int, int k) { return k == 0; })) + "*BOUNDARY_SPC_SET\n" +
+      card({"2", "0", "1", "1", "1", "1", "1", "1"}) + card({"3", "0", "1", "1", "1"}) +
+      node_set_cards(1, block.nodes_where([](int, int, int) { return true; })) +
+      node_set_cards(4, eroding.nodes_where([](int, int, int k) { return k == 1; })) +
+      curve_cards(1, {{0.0, 0.0}, {1.0, -1.8}, {100.0, -1.8}}) +
+      curve_cards(2, {{0.0, 0.0}, {1.2, 0.0}, {1.5, -0.5}, {100.0, -0.5}}) +
+      "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + card({"1", "3", "2", "1", "1.0"}) +
+      card({"4", "3", "2", "2", "1.0"}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      card({"1", "2", "3", "3"}) + card({"0"}) + card({"1"}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" +
+      card({"2"}) + card({"1", "3", "3", "3"}) + card({"0"}) + card({"1"}) + "*END\n";
+  TemporaryFolder folder("erosion_selectivity");
+  talus::RunOptions options;
+  options.output_directory = folder.path();
+  auto run = prepare_run(deck, options);
+  const auto summary = run.solver->run();
+  ASSERT_EQ(summary.termination, "normal") << summary.reason;
+  ASSERT_EQ(run.solver->erosions().size(), 1u);
+  const double erosion_time = run.solver->erosions()[0].time;
+  EXPECT_GT(erosion_time, 1.0);  // once the block is past the mid-surface
+  EXPECT_LT(erosion_time, end_time - 0.2);
+  const auto history = read_csv(folder / "histories" / "contact_1.csv");
+  double smallest_after = 1e30;
+  size_t rows_after = 0;
+  for (size_t row = 0; row < history.rows(); ++row)
+    if (history["t"][row] > erosion_time) {
+      smallest_after = std::min(smallest_after, history["slave_fz"][row]);
+      ++rows_after;
+    }
+  std::printf(
+      "erosion at t = %.3f ms elsewhere: interface 1's smallest slave fz after it %.3g kN (%zu rows)\n",
+      erosion_time, smallest_after, rows_after);
+  EXPECT_GT(rows_after, 10u);
+  EXPECT_GT(smallest_after, 0.0);  // pushed up all along
 }
 
 TEST(PenaltyContact, UnsupportedFieldsAreRefusedByName) {
