@@ -399,6 +399,60 @@ TEST(PenaltyContact, SegmentSetOnShellsIsTwoSidedWithTheShellsThickness) {
   }
 }
 
+// A *SET_SEGMENT segment that is both a solid's face and a shell (a shell skin on a block, on the
+// block's top nodes) is the solid's face: one-sided, no thickness offset. A block (10 x 10 x 5 mm,
+// 2 x 2 x 1 hexahedra, part 3) falls under 1 mm/ms^2 from 0.05 mm onto the fixed base's top face
+// (20 x 20 x 10 mm, 4 x 4 x 2 hexahedra, part 1), skinned by 4 x 4 shells (t = 2 mm, part 2), the
+// master side a *SET_SEGMENT of the top face's 16 quadrilaterals. VDC 20 % damps the landing.
+// Taken as the solid's faces, the block rests on the face (measured 7.5e-5 mm in: its weight on
+// the penalty); taken as the shells, it would start 0.95 mm inside their contact surface, t / 2 =
+// 1 mm over the face, and be thrown out (checked: the run does not end normally). Bound: half of
+// the offset either way.
+TEST(PenaltyContact, SegmentThatIsASolidFaceAndAShellIsTheSolidFace) {
+  const double top = 10.0;
+  BoxMesh base, block;
+  base.nx = base.ny = 4;
+  base.nz = 2;
+  base.size = {20.0, 20.0, top};
+  block.nx = block.ny = 2;
+  block.size = {10.0, 10.0, 5.0};
+  block.origin = {5.0, 5.0, top + 0.05};
+  block.first_node = 1001;
+  block.first_element = 1001;
+  block.part = 3;
+  std::string skin = "*ELEMENT_SHELL\n", segments = "*SET_SEGMENT\n" + card({"5"});
+  char line[160];
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int64_t n[4] = {base.node_id(i, j, 2), base.node_id(i + 1, j, 2), base.node_id(i + 1, j + 1, 2),
+                            base.node_id(i, j + 1, 2)};
+      std::snprintf(line, sizeof(line), "%8d%8d%8lld%8lld%8lld%8lld\n", 2001 + i + 4 * j, 2,
+                    static_cast<long long>(n[0]), static_cast<long long>(n[1]), static_cast<long long>(n[2]),
+                    static_cast<long long>(n[3]));
+      skin += line;
+      segments += card({integer(n[0]), integer(n[1]), integer(n[2]), integer(n[3])});
+    }
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({"3.0"}) + "*CONTROL_TIMESTEP\n" + card({"0.0", "0.6"}) +
+      base.cards() + block.cards() + skin + elastic_part_cards(1e-6, 1.0, 0.3) + "*PART\nskin\n" +
+      card({"2", "2", "2"}) + "*SECTION_SHELL\n" + card({"2", "2", "0.833333", "2"}) + card({"2.0"}) +
+      "*MAT_ELASTIC\n" + card({"2", "1e-6", "1.0", "0.3"}) + "*PART\nblock\n" + card({"3", "1", "1"}) +
+      node_set_cards(1, base.nodes_where([](int, int, int) { return true; })) + "*BOUNDARY_SPC_SET\n" +
+      card({"1", "0", "1", "1", "1", "1", "1", "1"}) + segments + curve_cards(1, {{0.0, 1.0}, {1e4, 1.0}}) +
+      "*LOAD_BODY_Z\n" + card({"1", "1.0"}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      card({"3", "5", "3", "0"}) + card({"0", "0", "0", "0", "20"}) + card({"1"}) + "*END\n";
+  auto run = prepare_run(deck);
+  const auto summary = run.solver->run();
+  ASSERT_EQ(summary.termination, "normal") << summary.reason;
+  double highest = -1e30;
+  for (int64_t id : block.nodes_where([](int, int, int k) { return k == 0; }))
+    highest = std::max(
+        highest, run.solver->positions()[2][static_cast<size_t>(run.model->nodes.index_of_id.at(id))] - top);
+  std::printf("block on a shell-skinned solid face: its bottom at most %.2e mm over the face\n", highest);
+  EXPECT_LT(highest, 0.5);
+  EXPECT_GT(highest, -0.5);  // and did not fall through
+}
+
 /// SST for a node-set slave side (SSTYP 4): a plate of 2 x 2 shells (10 x 10 mm, t = 2 mm,
 /// E = 2 GPa, 1e-5 kg/mm^3: 2.0 g) given as the node set of its nodes falls under a body load of
 /// 1 mm/ms^2 onto a fixed block (20 x 20 x 10 mm, 4 x 4 x 2 hexahedra, E = 1 GPa, part 1, the master
