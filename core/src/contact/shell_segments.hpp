@@ -1,9 +1,9 @@
 // Shells as contact segments (plugins/contact/README.md, "Shells"). Private to the solver.
 //
-// Every shell element of the chosen parts is one segment: its mid-surface (N1 N2 N3 N4, a
-// triangle when N3 = N4), two-sided, with the contact surface offset by half the contact
-// thickness on either side. The contact thickness is LS-DYNA's for automatic contacts: the
-// shell's own thickness (the mean of its nodal thicknesses, *SECTION_SHELL T1..T4 or
+// Every shell element of the chosen parts (or of a shell set, or named by a segment set) is one
+// segment: its mid-surface (N1 N2 N3 N4, a triangle when N3 = N4), two-sided, with the contact
+// surface offset by half the contact thickness on either side. The contact thickness is LS-DYNA's for
+// automatic contacts: the shell's own thickness (the mean of its nodal thicknesses, *SECTION_SHELL T1..T4 or
 // *ELEMENT_SHELL_THICKNESS THIC1..THIC4, as the element computes with them) times SFST (SFMT on
 // the master side), or SST (MST) where given (> 0), which replaces it. The stiffness data is the
 // shell's (k = f K A / max diagonal, CRITERIA.md): K the bulk modulus of its material, A its
@@ -39,7 +39,7 @@ void add_shell_segments(const Model& model, const ContactDefinition& contact, co
                         const ShellContactThickness& thickness, std::vector<ContactSegment>& segments,
                         const std::set<int64_t>* deleted_shells = nullptr);
 
-/// A node-set slave side (SSTYP 4): per node of `nodes` (model node indices), half its contact
+/// A node-set slave side (SSTYP 4): per node of `nodes` (model node indices, ascending), half its contact
 /// thickness. SST / 2 where SST > 0 (it replaces the shells'); else half of SFST times the
 /// thickness of the first shell, in model order, the node belongs to; 0 for a node on no shell.
 std::vector<double> node_set_half_thickness(const Model& model, const std::vector<int32_t>& nodes,

@@ -216,7 +216,7 @@ TEST(PenaltyContact, InclinedPlaneSticksBelowTheFrictionAngleAndSlidesAbove) {
 /// are 1001 + i + 4 j (i along x, j along y), its nodes 1001 + i + 5 j.
 double closest_approach_to_shell(double direction, double offset, const std::string& third_card,
                                  double* rebound, const std::string& side_card = "",
-                                 const std::string& extra_cards = "") {
+                                 const std::string& extra_cards = "", bool triangles = false) {
   const double size = 10.0, speed = 1.0, end_time = 0.9;
   BoxMesh block;
   block.nx = block.ny = block.nz = 2;
@@ -235,7 +235,13 @@ double closest_approach_to_shell(double direction, double offset, const std::str
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i) {
       const int n = 1001 + i + 5 * j;
-      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 4 * j, 2, n, n + 1, n + 6, n + 5);
+      if (triangles) {  // 1001 + 2 (i + 4 j) and the next: N3 = N4
+        std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n%8d%8d%8d%8d%8d%8d\n", 1001 + 2 * (i + 4 * j),
+                      2, n, n + 1, n + 6, n + 6, 1002 + 2 * (i + 4 * j), 2, n, n + 6, n + 5, n + 5);
+      } else {
+        std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 4 * j, 2, n, n + 1, n + 6,
+                      n + 5);
+      }
       plate += line;
     }
   const std::string deck =
@@ -383,6 +389,24 @@ TEST(PenaltyContact, SegmentSetOnShellsIsTwoSidedWithTheShellsThickness) {
     double rebound = 0.0;
     const double closest = closest_approach_to_shell(direction, 1.0, card({"1"}), &rebound,
                                                      card({"1", "5", "3", "0"}), plate_segment_set());
+    EXPECT_GT(closest, 1.0 - 0.1);
+    EXPECT_LT(closest, 1.0);
+    EXPECT_LT(rebound, -0.5);
+  }
+  // Triangular shells (N3 = N4), their segments listed from another corner with N4 blank or
+  // repeated: the same (the block face's 0.083 kN/mm is still the smaller penalty; a triangle's
+  // 0.1 K A / d is half the quadrilateral's, 0.29 kN/mm).
+  std::string triangles = "*SET_SEGMENT\n" + card({"5"});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = 1001 + i + 5 * j;  // the triangles (n, n+1, n+6) and (n, n+6, n+5)
+      triangles += card({integer(n + 1), integer(n + 6), integer(n)}) +
+                   card({integer(n + 6), integer(n + 5), integer(n), integer(n)});
+    }
+  for (const double direction : {-1.0, 1.0}) {
+    double rebound = 0.0;
+    const double closest = closest_approach_to_shell(direction, 1.0, card({"1"}), &rebound,
+                                                     card({"1", "5", "3", "0"}), triangles, true);
     EXPECT_GT(closest, 1.0 - 0.1);
     EXPECT_LT(closest, 1.0);
     EXPECT_LT(rebound, -0.5);

@@ -291,10 +291,10 @@ TEST(SingleSurfaceContact, FoldingShellStripDoesNotPassThroughItself) {
   EXPECT_LT(folded.energy_error, 0.02);
 }
 
-/// *SET_SHELL_LIST 9 of the strip's shells 1 .. 160 whose column i (along the strip) is in
+/// *SET_SHELL_LIST_TITLE 9 of the strip's shells 1 .. 160 whose column i (along the strip) is in
 /// [i_from, i_to].
 std::string strip_shell_set(int i_from, int i_to) {
-  std::string text = "*SET_SHELL_LIST\n" + card({"9"});
+  std::string text = "*SET_SHELL_LIST_TITLE\nstrip shells\n" + card({"9"});  // _TITLE: a title card first
   std::vector<std::string> ids;
   for (int j = 0; j < strip_ny; ++j)
     for (int i = i_from; i <= i_to; ++i) ids.push_back(integer(1 + i + strip_nx * j));
