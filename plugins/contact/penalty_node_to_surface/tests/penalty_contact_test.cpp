@@ -211,9 +211,12 @@ TEST(PenaltyContact, InclinedPlaneSticksBelowTheFrictionAngleAndSlidesAbove) {
 /// t = 2 mm, E = 2 GPa) from above (direction -1) or below (+1), 0.5 mm short of the plate's
 /// contact surface, which lies `offset` from the mid-surface z = 0 on both sides. Returns the
 /// closest its facing nodes came to the mid-surface; `rebound` gets the block's momentum at the
-/// end over its momentum at the start.
+/// end over its momentum at the start. `side_card` (empty: slave part 1, master part 2) is the
+/// contact's card 1, `extra_cards` are added to the deck (the sets it names). The plate's shells
+/// are 1001 + i + 4 j (i along x, j along y), its nodes 1001 + i + 5 j.
 double closest_approach_to_shell(double direction, double offset, const std::string& third_card,
-                                 double* rebound) {
+                                 double* rebound, const std::string& side_card = "",
+                                 const std::string& extra_cards = "", bool triangles = false) {
   const double size = 10.0, speed = 1.0, end_time = 0.9;
   BoxMesh block;
   block.nx = block.ny = block.nz = 2;
@@ -232,7 +235,13 @@ double closest_approach_to_shell(double direction, double offset, const std::str
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i) {
       const int n = 1001 + i + 5 * j;
-      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 4 * j, 2, n, n + 1, n + 6, n + 5);
+      if (triangles) {  // 1001 + 2 (i + 4 j) and the next: N3 = N4
+        std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n%8d%8d%8d%8d%8d%8d\n", 1001 + 2 * (i + 4 * j),
+                      2, n, n + 1, n + 6, n + 6, 1002 + 2 * (i + 4 * j), 2, n, n + 6, n + 5, n + 5);
+      } else {
+        std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 4 * j, 2, n, n + 1, n + 6,
+                      n + 5);
+      }
       plate += line;
     }
   const std::string deck =
@@ -242,8 +251,9 @@ double closest_approach_to_shell(double direction, double offset, const std::str
       card({"2", "1e-5", "2.0", "0.3"}) + node_set_cards(2, plate_nodes) + "*BOUNDARY_SPC_SET\n" +
       card({"2", "0", "1", "1", "1", "1", "1", "1"}) +
       node_set_cards(1, block.nodes_where([](int, int, int) { return true; })) + "*INITIAL_VELOCITY\n" +
-      card({"1"}) + card({"0", "0", number(direction * speed)}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" +
-      card({"1"}) + card({"1", "2", "3", "3"}) + card({"0"}) + third_card + "*END\n";
+      card({"1"}) + card({"0", "0", number(direction * speed)}) + extra_cards +
+      "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      (side_card.empty() ? card({"1", "2", "3", "3"}) : side_card) + card({"0"}) + third_card + "*END\n";
   auto run = prepare_run(deck);
   const int facing_layer = direction < 0.0 ? 0 : 2;
   std::vector<size_t> facing, all;
@@ -294,6 +304,252 @@ TEST(PenaltyContact, ShellContactThicknessFromMstAndSfmt) {
   const double scaled = closest_approach_to_shell(1.0, 2.0, card({"1", "1", "0", "0", "1", "2"}), &rebound);
   EXPECT_GT(scaled, 2.0 - 0.1);
   EXPECT_LT(scaled, 2.0);
+}
+
+/// The plate's shells (i, j) of i_range x j_range as *SET_SHELL_LIST `id` (8 ids a line).
+std::string plate_shell_set(int64_t id, int i_from, int i_to, int j_from, int j_to) {
+  std::vector<std::string> ids;
+  for (int j = j_from; j <= j_to; ++j)
+    for (int i = i_from; i <= i_to; ++i) ids.push_back(integer(1001 + i + 4 * j));
+  std::string text = "*SET_SHELL_LIST\n" + card({integer(id)});
+  for (size_t k = 0; k < ids.size(); k += 8)
+    text += card(
+        std::vector<std::string>(ids.begin() + static_cast<std::ptrdiff_t>(k),
+                                 ids.begin() + static_cast<std::ptrdiff_t>(std::min(k + 8, ids.size()))));
+  return text;
+}
+
+// SSTYP/MSTYP 1: a *SET_SHELL_LIST of the four shells under the block (of the plate's sixteen) is
+// the master side: it stops the block at their contact surface from either side, as the plate
+// part does (the bounds of ShellSegmentsAreTwoSidedWithHalfTheThicknessAsOffset: the shells are
+// the same, so is the penalty). Without SSTYP 1 the card is refused.
+TEST(PenaltyContact, ShellSetAsMasterSideIsTwoSidedWithItsThickness) {
+  for (const double direction : {-1.0, 1.0}) {
+    double rebound = 0.0;
+    const double closest = closest_approach_to_shell(
+        direction, 1.0, card({"1"}), &rebound, card({"1", "7", "3", "1"}), plate_shell_set(7, 1, 2, 1, 2));
+    EXPECT_GT(closest, 1.0 - 0.1);
+    EXPECT_LT(closest, 1.0);
+    EXPECT_LT(rebound, -0.5);
+  }
+  // MST replaces the shells' own thickness on a shell set too (offset 1.5 mm).
+  double rebound = 0.0;
+  const double given = closest_approach_to_shell(-1.0, 1.5, card({"1", "1", "0", "3"}), &rebound,
+                                                 card({"1", "7", "3", "1"}), plate_shell_set(7, 0, 3, 0, 3));
+  EXPECT_GT(given, 1.5 - 0.1);
+  EXPECT_LT(given, 1.5);
+}
+
+// A shell set that is not defined, is empty or names a solid: refused at the contact card, naming
+// the set and the element.
+TEST(PenaltyContact, ShellSetSidesThatAreNoShellsAreRefused) {
+  const auto message = [](const std::string& side_card, const std::string& sets) {
+    try {
+      double rebound = 0.0;
+      closest_approach_to_shell(-1.0, 1.0, card({"1"}), &rebound, side_card, sets);
+    } catch (const talus::InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string undefined = message(card({"1", "8", "3", "1"}), "");
+  EXPECT_NE(undefined.find("shell set 8 is not defined"), std::string::npos) << undefined;
+  EXPECT_NE(undefined.find("test.k:"), std::string::npos) << undefined;
+  // Element 1 is a hexahedron of the block (the slave side as SSTYP 1).
+  const std::string solid =
+      message(card({"7", "2", "1", "3"}), "*SET_SHELL_LIST\n" + card({"7"}) + card({"1001", "1"}));
+  EXPECT_NE(solid.find("shell set 7"), std::string::npos) << solid;
+  EXPECT_NE(solid.find("element 1,"), std::string::npos) << solid;
+  EXPECT_NE(solid.find("not a shell"), std::string::npos) << solid;
+  const std::string empty = message(card({"1", "7", "3", "1"}), "*SET_SHELL\n" + card({"7"}));
+  EXPECT_NE(empty.find("shell set 7"), std::string::npos) << empty;
+  EXPECT_NE(empty.find("is empty"), std::string::npos) << empty;
+}
+
+/// *SET_SEGMENT 5 of the plate's 16 shells, each listed from another corner and every other one
+/// clockwise (a shell's segment is two-sided: the order must not matter).
+std::string plate_segment_set() {
+  std::string text = "*SET_SEGMENT\n" + card({"5"});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = 1001 + i + 5 * j;
+      std::array<int, 4> corners{n, n + 1, n + 6, n + 5};
+      std::rotate(corners.begin(), corners.begin() + (i + j) % 4, corners.end());
+      if ((i + j) % 2 == 1) std::reverse(corners.begin(), corners.end());
+      text += card({integer(corners[0]), integer(corners[1]), integer(corners[2]), integer(corners[3])});
+    }
+  return text;
+}
+
+// *SET_SEGMENT on shells (MSTYP 0): each segment is its shell's, two-sided with the shell's
+// thickness, and stops the block as the plate part does (the bounds of
+// ShellSegmentsAreTwoSidedWithHalfTheThicknessAsOffset). Before, such a set was refused.
+TEST(PenaltyContact, SegmentSetOnShellsIsTwoSidedWithTheShellsThickness) {
+  for (const double direction : {-1.0, 1.0}) {
+    double rebound = 0.0;
+    const double closest = closest_approach_to_shell(direction, 1.0, card({"1"}), &rebound,
+                                                     card({"1", "5", "3", "0"}), plate_segment_set());
+    EXPECT_GT(closest, 1.0 - 0.1);
+    EXPECT_LT(closest, 1.0);
+    EXPECT_LT(rebound, -0.5);
+  }
+  // Triangular shells (N3 = N4), their segments listed from another corner with N4 blank or
+  // repeated: the same (the block face's 0.083 kN/mm is still the smaller penalty; a triangle's
+  // 0.1 K A / d is half the quadrilateral's, 0.29 kN/mm).
+  std::string triangles = "*SET_SEGMENT\n" + card({"5"});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = 1001 + i + 5 * j;  // the triangles (n, n+1, n+6) and (n, n+6, n+5)
+      triangles += card({integer(n + 1), integer(n + 6), integer(n)}) +
+                   card({integer(n + 6), integer(n + 5), integer(n), integer(n)});
+    }
+  for (const double direction : {-1.0, 1.0}) {
+    double rebound = 0.0;
+    const double closest = closest_approach_to_shell(direction, 1.0, card({"1"}), &rebound,
+                                                     card({"1", "5", "3", "0"}), triangles, true);
+    EXPECT_GT(closest, 1.0 - 0.1);
+    EXPECT_LT(closest, 1.0);
+    EXPECT_LT(rebound, -0.5);
+  }
+  // A segment that is neither a solid's face nor a shell (three corners of a shell): refused.
+  try {
+    double rebound = 0.0;
+    closest_approach_to_shell(-1.0, 1.0, card({"1"}), &rebound, card({"1", "5", "3", "0"}),
+                              "*SET_SEGMENT\n" + card({"5"}) + card({"1001", "1002", "1007"}));
+    ADD_FAILURE() << "no error";
+  } catch (const talus::InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("neither a face of a solid element nor a shell"), std::string::npos) << message;
+  }
+}
+
+// A *SET_SEGMENT segment that is both a solid's face and a shell (a shell skin on a block, on the
+// block's top nodes) is the solid's face: one-sided, no thickness offset. A block (10 x 10 x 5 mm,
+// 2 x 2 x 1 hexahedra, part 3) falls under 1 mm/ms^2 from 0.05 mm onto the fixed base's top face
+// (20 x 20 x 10 mm, 4 x 4 x 2 hexahedra, part 1), skinned by 4 x 4 shells (t = 2 mm, part 2), the
+// master side a *SET_SEGMENT of the top face's 16 quadrilaterals. VDC 20 % damps the landing.
+// Taken as the solid's faces, the block rests on the face (measured 7.5e-5 mm in: its weight on
+// the penalty); taken as the shells, it would start 0.95 mm inside their contact surface, t / 2 =
+// 1 mm over the face, and be thrown out (checked: the run does not end normally). Bound: half of
+// the offset either way.
+TEST(PenaltyContact, SegmentThatIsASolidFaceAndAShellIsTheSolidFace) {
+  const double top = 10.0;
+  BoxMesh base, block;
+  base.nx = base.ny = 4;
+  base.nz = 2;
+  base.size = {20.0, 20.0, top};
+  block.nx = block.ny = 2;
+  block.size = {10.0, 10.0, 5.0};
+  block.origin = {5.0, 5.0, top + 0.05};
+  block.first_node = 1001;
+  block.first_element = 1001;
+  block.part = 3;
+  std::string skin = "*ELEMENT_SHELL\n", segments = "*SET_SEGMENT\n" + card({"5"});
+  char line[160];
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int64_t n[4] = {base.node_id(i, j, 2), base.node_id(i + 1, j, 2), base.node_id(i + 1, j + 1, 2),
+                            base.node_id(i, j + 1, 2)};
+      std::snprintf(line, sizeof(line), "%8d%8d%8lld%8lld%8lld%8lld\n", 2001 + i + 4 * j, 2,
+                    static_cast<long long>(n[0]), static_cast<long long>(n[1]), static_cast<long long>(n[2]),
+                    static_cast<long long>(n[3]));
+      skin += line;
+      segments += card({integer(n[0]), integer(n[1]), integer(n[2]), integer(n[3])});
+    }
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({"3.0"}) + "*CONTROL_TIMESTEP\n" + card({"0.0", "0.6"}) +
+      base.cards() + block.cards() + skin + elastic_part_cards(1e-6, 1.0, 0.3) + "*PART\nskin\n" +
+      card({"2", "2", "2"}) + "*SECTION_SHELL\n" + card({"2", "2", "0.833333", "2"}) + card({"2.0"}) +
+      "*MAT_ELASTIC\n" + card({"2", "1e-6", "1.0", "0.3"}) + "*PART\nblock\n" + card({"3", "1", "1"}) +
+      node_set_cards(1, base.nodes_where([](int, int, int) { return true; })) + "*BOUNDARY_SPC_SET\n" +
+      card({"1", "0", "1", "1", "1", "1", "1", "1"}) + segments + curve_cards(1, {{0.0, 1.0}, {1e4, 1.0}}) +
+      "*LOAD_BODY_Z\n" + card({"1", "1.0"}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      card({"3", "5", "3", "0"}) + card({"0", "0", "0", "0", "20"}) + card({"1"}) + "*END\n";
+  auto run = prepare_run(deck);
+  const auto summary = run.solver->run();
+  ASSERT_EQ(summary.termination, "normal") << summary.reason;
+  double highest = -1e30;
+  for (int64_t id : block.nodes_where([](int, int, int k) { return k == 0; }))
+    highest = std::max(
+        highest, run.solver->positions()[2][static_cast<size_t>(run.model->nodes.index_of_id.at(id))] - top);
+  std::printf("block on a shell-skinned solid face: its bottom at most %.2e mm over the face\n", highest);
+  EXPECT_LT(highest, 0.5);
+  EXPECT_GT(highest, -0.5);  // and did not fall through
+}
+
+/// SST for a node-set slave side (SSTYP 4): a plate of 2 x 2 shells (10 x 10 mm, t = 2 mm,
+/// E = 2 GPa, 1e-5 kg/mm^3: 2.0 g) given as the node set of its nodes falls under a body load of
+/// 1 mm/ms^2 onto a fixed block (20 x 20 x 10 mm, 4 x 4 x 2 hexahedra, E = 1 GPa, part 1, the master
+/// side), from 0.05 mm above where its contact surface should touch, `expected_half` over the
+/// block's top face. VDC 20 % damps the bounce. Returns the mean and the largest deviation from
+/// `expected_half` of the plate nodes' heights over the block's top face (z = 10 mm) at the end,
+/// at rest. `third_card` is the contact's card 3 (SFS SFM SST MST SFST SFMT).
+std::pair<double, double> node_set_plate_rest_gap(double expected_half, const std::string& third_card) {
+  const double end_time = 3.0, top = 10.0;
+  BoxMesh block;
+  block.nx = block.ny = 4;
+  block.nz = 2;
+  block.size = {20.0, 20.0, top};
+  std::string plate = "*NODE\n";
+  char line[160];
+  std::vector<int64_t> plate_nodes;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) {
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", 1001 + i + 3 * j, 5.0 + 5.0 * i,
+                    5.0 + 5.0 * j, top + expected_half + 0.05);
+      plate += line;
+      plate_nodes.push_back(1001 + i + 3 * j);
+    }
+  plate += "*ELEMENT_SHELL\n";
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int n = 1001 + i + 3 * j;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 2 * j, 2, n, n + 1, n + 4, n + 3);
+      plate += line;
+    }
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({number(end_time)}) + block.cards() + plate +
+      elastic_part_cards(1e-6, 1.0, 0.3) + "*PART\nplate\n" + card({"2", "2", "2"}) + "*SECTION_SHELL\n" +
+      card({"2", "2", "0.833333", "2"}) + card({"2.0"}) + "*MAT_ELASTIC\n" +
+      card({"2", "1e-5", "2.0", "0.3"}) +
+      node_set_cards(1, block.nodes_where([](int, int, int) { return true; })) + "*BOUNDARY_SPC_SET\n" +
+      card({"1", "0", "1", "1", "1"}) + node_set_cards(3, plate_nodes) +
+      curve_cards(1, {{0.0, 1.0}, {1e4, 1.0}}) + "*LOAD_BODY_Z\n" + card({"1", "1.0"}) +
+      "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) + card({"3", "1", "4", "3"}) +
+      card({"0", "0", "0", "0", "20"}) + third_card + "*END\n";
+  auto run = prepare_run(deck);
+  const auto summary = run.solver->run();
+  EXPECT_EQ(summary.termination, "normal") << summary.reason;
+  double sum = 0.0, largest = 0.0;
+  for (int64_t id : plate_nodes) {
+    const auto k = static_cast<size_t>(run.model->nodes.index_of_id.at(id));
+    const double deviation = run.solver->positions()[2][k] - top - expected_half;
+    sum += deviation;
+    largest = std::max(largest, std::fabs(deviation));
+  }
+  const double mean = sum / static_cast<double>(plate_nodes.size());
+  std::printf(
+      "node-set plate at rest on a block, half thickness %.2f mm: mean deviation %.2e mm, largest %.2e mm\n",
+      expected_half, mean, largest);
+  return {mean, largest};
+}
+
+// A node-set slave side takes the contact thickness of the shells its nodes are on: the plate comes
+// to rest with its mid-surface half the contact thickness over the block (t / 2 = 1 mm; SFST = 1.5:
+// 1.5 mm; SST = 4 mm, which replaces it: 2 mm). Before, the node set had no thickness and the
+// plate came to rest on the block (deviation -1 mm and more). Tolerance 0.01 mm: the weight
+// presses the block's penalty springs (0.1 K A^2 / V = 0.42 kN/mm per node) by at most 5e-4 kN /
+// 0.42 kN/mm = 1.2e-3 mm (the centre node, 0.5 g), and VDC 20 % damps the landing at 0.32 mm/ms
+// (amplitude v / omega = 0.011 mm, omega = sqrt(k / m) = 29 rad/ms) by exp(-0.2 omega t) = 1e-7 by 3 ms.
+TEST(PenaltyContact, NodeSetSlaveRestsHalfItsShellsContactThicknessAway) {
+  for (const auto& [half, third_card] :
+       std::vector<std::pair<double, std::string>>{{1.0, card({"1"})},
+                                                   {1.5, card({"1", "1", "0", "0", "1.5"})},
+                                                   {2.0, card({"1", "1", "4.0", "0", "1.5"})}}) {
+    const auto [mean, largest] = node_set_plate_rest_gap(half, third_card);
+    EXPECT_NEAR(mean, 0.0, 0.01);
+    EXPECT_LT(largest, 0.01);
+  }
 }
 
 /// Contact with eroding solids (plugins/contact/README.md, "Erosion"): a stiff projectile (8 x 8 x
@@ -392,6 +648,213 @@ TEST(PenaltyContact, WithoutTheExposedFacesTheProjectileEntersTheBlock) {
   (void)energy_error;
   EXPECT_GE(eroded, 4u);
   EXPECT_GT(deepest, 2.0);
+}
+
+/// Contact with eroding shells (plugins/contact/README.md, "Erosion"): a plate of 8 x 4 shells of
+/// 5 mm (40 x 20 mm, t = 1 mm, z = 0, NIP 2), its edges held, of an aluminium-like E = 70 GPa,
+/// 2.7 g/cm^3: the 2 x 2 shells at x, y in 5..15 mm (part 2) are *MAT_024 with SIGY = 20 MPa,
+/// ETAN = 0 and FAIL = `failure_strain` (0: none), the others (part 3) elastic. Two steel
+/// projectiles (6 x 6 x 4 mm, 2 x 2 x 1 hexahedra, 1.13 g each) fly at 30 mm/ms onto it from
+/// 0.5 mm above its contact surface: A (part 1) over the eroding shells, B (part 4) over elastic
+/// ones at x = 27..33 mm. The sides are part sets: slave {1, 4}, master {2, 3}. TSSFAC 0.6: the
+/// one element thick projectiles' breathing mode (see the eroding-layer test).
+struct ShellPlateErosion {
+  double a_bottom = 0.0;  ///< z of A's bottom centre node at the end
+  double a_speed = 0.0;   ///< A's z momentum at the end over its initial one
+  /// A's z momentum at the end over its momentum the cycle after the last shell eroded
+  double a_after_erosion = 0.0;
+  double b_momentum = 0.0;  ///< B's z momentum at the end over its initial one (< 0: bounced)
+  double b_closest = 1e30;  ///< smallest height of B's bottom centre node over the plate node under it
+  size_t eroded = 0;
+};
+
+/// `shell_set_master`: the master side is *SET_SHELL_LIST 3 of the plate's 32 shells (MSTYP 1).
+ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shell_set_master) {
+  const double speed = 30.0, end_time = 0.6, offset = 0.5;
+  BoxMesh a, b;
+  a.nx = a.ny = 2;
+  a.size = {6.0, 6.0, 4.0};
+  a.origin = {7.0, 7.0, offset + 0.5};
+  b = a;
+  b.first_node = 101;
+  b.first_element = 101;
+  b.part = 4;
+  b.origin = {27.0, 7.0, offset + 0.5};
+  std::string plate = "*NODE\n";
+  char line[160];
+  std::vector<int64_t> edge;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 8; ++i) {
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", 1001 + i + 9 * j, 5.0 * i, 5.0 * j, 0.0);
+      plate += line;
+      if (i == 0 || i == 8 || j == 0 || j == 4) edge.push_back(1001 + i + 9 * j);
+    }
+  plate += "*ELEMENT_SHELL\n";
+  std::string shell_set = "*SET_SHELL_LIST\n" + card({"3"});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const int n = 1001 + i + 9 * j;
+      shell_set += card({integer(1001 + i + 8 * j)});  // one id a line
+      const int part = (i == 1 || i == 2) && (j == 1 || j == 2) ? 2 : 3;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 8 * j, part, n, n + 1, n + 10,
+                    n + 9);
+      plate += line;
+    }
+  std::vector<int64_t> projectiles = a.nodes_where([](int, int, int) { return true; });
+  for (int64_t id : b.nodes_where([](int, int, int) { return true; })) projectiles.push_back(id);
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({number(end_time)}) + "*CONTROL_TIMESTEP\n" +
+      card({"0.0", "0.6"}) + a.cards() + b.cards() + plate + elastic_part_cards(7.85e-6, 210.0, 0.3) +
+      "*PART\nprojectile B\n" + card({"4", "1", "1"}) + "*PART\neroding shells\n" + card({"2", "2", "2"}) +
+      "*PART\nelastic shells\n" + card({"3", "2", "3"}) + "*SECTION_SHELL\n" +
+      card({"2", "2", "0.833333", "2"}) + card({"1.0"}) + "*MAT_PIECEWISE_LINEAR_PLASTICITY\n" +
+      card({"2", "2.7e-6", "70.0", "0.3", "0.02", "0.0", number(failure_strain)}) + "*MAT_ELASTIC\n" +
+      card({"3", "2.7e-6", "70.0", "0.3"}) + "*SET_PART_LIST\n" + card({"1"}) + card({"1", "4"}) +
+      "*SET_PART_LIST\n" + card({"2"}) + card({"2", "3"}) + node_set_cards(1, projectiles) +
+      "*INITIAL_VELOCITY\n" + card({"1"}) + card({"0", "0", number(-speed)}) + node_set_cards(2, edge) +
+      "*BOUNDARY_SPC_SET\n" + card({"2", "0", "1", "1", "1", "1", "1", "1"}) +
+      (shell_set_master ? shell_set : "") + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      card({"1", shell_set_master ? "3" : "2", "2", shell_set_master ? "1" : "2"}) + card({"0"}) +
+      card({"1"}) + "*END\n";
+  auto run = prepare_run(deck);
+  const auto index = [&](int64_t id) { return static_cast<size_t>(run.model->nodes.index_of_id.at(id)); };
+  const size_t a_bottom = index(a.node_id(1, 1, 0)), b_bottom = index(b.node_id(1, 1, 0));
+  const size_t under_b = index(1001 + 6 + 9 * 2);  // the plate node at (30, 10)
+  const auto momentum = [&](const BoxMesh& mesh) {
+    double sum = 0.0;
+    for (int64_t id : mesh.nodes_where([](int, int, int) { return true; }))
+      sum += run.solver->nodal_mass()[index(id)] * run.solver->velocities()[2][index(id)];
+    return sum;
+  };
+  const double a_start = momentum(a), b_start = momentum(b);
+  ShellPlateErosion result;
+  size_t eroded_before = 0;
+  double a_at_erosion = 0.0;
+  while (run.solver->time() < end_time - 1e-9) {
+    run.solver->step();
+    const auto& z = run.solver->positions()[2];
+    result.b_closest = std::min(result.b_closest, z[b_bottom] - z[under_b]);
+    if (run.solver->erosions().size() > eroded_before)
+      a_at_erosion = 0.0;  // an erosion this cycle: measure from the next one
+    else if (a_at_erosion == 0.0 && eroded_before > 0)
+      a_at_erosion = momentum(a);
+    eroded_before = run.solver->erosions().size();
+  }
+  result.a_after_erosion = a_at_erosion != 0.0 ? momentum(a) / a_at_erosion : 0.0;
+  result.a_bottom = run.solver->positions()[2][a_bottom];
+  result.a_speed = momentum(a) / a_start;
+  result.b_momentum = momentum(b) / b_start;
+  result.eroded = run.solver->erosions().size();
+  std::printf(
+      "projectiles on a shell plate (%s, FAIL %.3g): %zu shells eroded; A: bottom at z = %.2f mm, momentum "
+      "%.2f of the initial, %.6f of that after the erosion; B: momentum %.2f of the initial, closest %.3f mm "
+      "over the plate\n",
+      shell_set_master ? "master a shell set" : "master a part set", failure_strain, result.eroded,
+      result.a_bottom, result.a_speed, result.a_after_erosion, result.b_momentum, result.b_closest);
+  return result;
+}
+
+// The four shells under A fail and leave the master side; A goes on through the hole, which is
+// 2 mm wider than A on every side, touched by nothing: its momentum from the cycle after the last
+// erosion to the end is unchanged (only contact forces act on it; 1e-6 relative for round-off),
+// and its bottom ends 5 mm below the plate (it moves on at 0.42 of its speed, 12.6 mm/ms, after
+// straining the shells to FAIL = 5 % plastic strain at both points through the thickness). When the deleted
+// shells stayed on the surface (checked by leaving them there), A bounced back: bottom at z = +4.3 mm,
+// momentum -0.23 of the initial. B, over the elastic shells, which stay, bounces back (the momentum turns)
+// without reaching the plate's mid-surface under it. The same with the plate given as a shell set (MSTYP 1):
+// that side is rebuilt too.
+TEST(PenaltyContact, ErodedShellsLeaveTheSurfaceAndTheOthersStillPush) {
+  for (const bool shell_set_master : {false, true}) {
+    const ShellPlateErosion eroding = projectiles_on_eroding_shells(0.05, shell_set_master);
+    EXPECT_EQ(eroding.eroded, 4u);  // the four shells under A, none of the elastic ones
+    EXPECT_LT(eroding.a_bottom, -5.0);
+    EXPECT_GT(eroding.a_speed, 0.0);
+    EXPECT_NEAR(eroding.a_after_erosion, 1.0, 1e-6);
+    EXPECT_LT(eroding.b_momentum, 0.0);
+    EXPECT_GT(eroding.b_closest, 0.0);
+  }
+}
+
+// Erosion rebuilds only the interfaces whose parts lost elements (contact_erosion.cpp): a
+// rebuild renumbers the segments and forgets the shell sides held per pair (shell_sides.hpp).
+// Interface 1: a block (part 1, 10 x 10 x 5 mm, 2 x 2 x 1 hexahedra) is moved by a prescribed
+// displacement from 0.5 mm above the contact surface of a held shell plate (part 2, 20 x 20 mm,
+// 4 x 4 shells, t = 2 mm: offset 1 mm) to 0.3 mm past its mid-surface (by t = 1 ms, then held):
+// inside the contact band, where the side its bottom nodes came from (above) holds, so the plate
+// pushes the block up. Interface 2, 40 mm away: the block against a *MAT_NULL hexahedron (part 3,
+// CEROD 0.98), which a prescribed displacement of its top compresses from t = 1.2 ms: it erodes
+// (V/V0 < 0.98) at about 1.25 ms and interface 2 is rebuilt. Interface 1 must keep its held
+// side: the plate goes on pushing the block up (+z) to the end. Had interface 1 been rebuilt too
+// (checked by rebuilding every interface), its bottom nodes would take the geometric side, below
+// the mid-surface, and be pulled down (slave fz < 0) from the erosion on. Measured: the smallest
+// slave fz after the erosion is +0.975 kN; with every interface rebuilt, -0.525 kN.
+TEST(PenaltyContact, ErosionElsewhereKeepsTheShellSidesOfAnInterfaceItDoesNotTouch) {
+  const double end_time = 1.6;
+  BoxMesh block, eroding;
+  block.nx = block.ny = 2;
+  block.size = {10.0, 10.0, 5.0};
+  block.origin = {5.0, 5.0, 1.5};
+  eroding.size = {5.0, 5.0, 5.0};
+  eroding.origin = {60.0, 0.0, 0.0};
+  eroding.first_node = 201;
+  eroding.first_element = 201;
+  eroding.part = 3;
+  std::string plate = "*NODE\n";
+  char line[160];
+  std::vector<int64_t> plate_nodes;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) {
+      std::snprintf(line, sizeof(line), "%8d%16.9g%16.9g%16.9g\n", 1001 + i + 5 * j, 5.0 * i, 5.0 * j, 0.0);
+      plate += line;
+      plate_nodes.push_back(1001 + i + 5 * j);
+    }
+  plate += "*ELEMENT_SHELL\n";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int n = 1001 + i + 5 * j;
+      std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 4 * j, 2, n, n + 1, n + 6, n + 5);
+      plate += line;
+    }
+  const std::string deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n" + card({number(end_time)}) + "*DATABASE_GLSTAT\n" + card({"0.01"}) +
+      block.cards() + eroding.cards() + plate + elastic_part_cards(1e-6, 0.2, 0.3) + "*PART\nplate\n" +
+      card({"2", "2", "2"}) + "*SECTION_SHELL\n" + card({"2", "2", "0.833333", "2"}) + card({"2.0"}) +
+      "*MAT_ELASTIC\n" + card({"2", "1e-5", "2.0", "0.3"}) + "*PART\neroding\n" + card({"3", "1", "3"}) +
+      "*MAT_NULL\n" + card({"3", "1e-6", "0", "0", "0", "0.98", "1.0", "0.3"}) +
+      node_set_cards(2, plate_nodes) +
+      node_set_cards(3, eroding.nodes_where([](int, int, int k) { return k == 0; })) + "*BOUNDARY_SPC_SET\n" +
+      card({"2", "0", "1", "1", "1", "1", "1", "1"}) + card({"3", "0", "1", "1", "1"}) +
+      node_set_cards(1, block.nodes_where([](int, int, int) { return true; })) +
+      node_set_cards(4, eroding.nodes_where([](int, int, int k) { return k == 1; })) +
+      curve_cards(1, {{0.0, 0.0}, {1.0, -1.8}, {100.0, -1.8}}) +
+      curve_cards(2, {{0.0, 0.0}, {1.2, 0.0}, {1.5, -0.5}, {100.0, -0.5}}) +
+      "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + card({"1", "3", "2", "1", "1.0"}) +
+      card({"4", "3", "2", "2", "1.0"}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
+      card({"1", "2", "3", "3"}) + card({"0"}) + card({"1"}) + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" +
+      card({"2"}) + card({"1", "3", "3", "3"}) + card({"0"}) + card({"1"}) + "*END\n";
+  TemporaryFolder folder("erosion_selectivity");
+  talus::RunOptions options;
+  options.output_directory = folder.path();
+  auto run = prepare_run(deck, options);
+  const auto summary = run.solver->run();
+  ASSERT_EQ(summary.termination, "normal") << summary.reason;
+  ASSERT_EQ(run.solver->erosions().size(), 1u);
+  const double erosion_time = run.solver->erosions()[0].time;
+  EXPECT_GT(erosion_time, 1.0);  // once the block is past the mid-surface
+  EXPECT_LT(erosion_time, end_time - 0.2);
+  const auto history = read_csv(folder / "histories" / "contact_1.csv");
+  double smallest_after = 1e30;
+  size_t rows_after = 0;
+  for (size_t row = 0; row < history.rows(); ++row)
+    if (history["t"][row] > erosion_time) {
+      smallest_after = std::min(smallest_after, history["slave_fz"][row]);
+      ++rows_after;
+    }
+  std::printf(
+      "erosion at t = %.3f ms elsewhere: interface 1's smallest slave fz after it %.3g kN (%zu rows)\n",
+      erosion_time, smallest_after, rows_after);
+  EXPECT_GT(rows_after, 10u);
+  EXPECT_GT(smallest_after, 0.0);  // pushed up all along
 }
 
 TEST(PenaltyContact, UnsupportedFieldsAreRefusedByName) {
