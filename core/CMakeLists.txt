@@ -65,6 +65,7 @@ add_library(talus_core SHARED
   src/study/study_runner.cpp
   src/study/study_index.cpp
   src/study/study_report_section.cpp
+  src/study/report_declaration.cpp
   src/study/study_sensors.cpp
   src/output/field_sampling.cpp
   src/output/field_output.cpp

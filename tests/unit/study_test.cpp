@@ -177,6 +177,25 @@ TEST(Study, BadOverridesNameTheStudyLineAndWhatIsWrong) {
             "study.yaml:5:7: run name 'a' is used twice; each run needs its own folder");
 }
 
+// The `report:` section is checked by the reader `talus report` uses, when the study is read:
+// a typo stops `talus run` and `talus check` before any run, naming the study's line and the key.
+TEST(Study, ReportSectionIsCheckedWhenTheStudyIsRead) {
+  EXPECT_EQ(study_error("deck: deck.k\nreport:\n  title: bending\n  plts: []\n"),
+            "study.yaml:4:3: unknown key 'report/plts'; did you mean 'plots'?");
+  EXPECT_EQ(study_error("deck: deck.k\nreport:\n  plots:\n    - x: angle_1.csv:angle\n"
+                        "      y: {channel: \"angle_1.csv:moment\", cfc: 200}\n"),
+            "study.yaml:5:47: report/plots/1/y/cfc: 200 is not a J211 class (60, 180, 600, 1000)");
+  EXPECT_EQ(study_error("deck: deck.k\nreport:\n  plots:\n    - x: angle_1.csv:angle\n      y: moment\n"),
+            "study.yaml:5:10: channel 'moment': expected \"file.csv:column\"");
+  EXPECT_EQ(study_error("deck: deck.k\nreport:\n  plots:\n    - {x: \"a.csv:t\", y: \"a.csv:f\", corridor: "
+                        "{lower: l.csv}}\n"),
+            "study.yaml:4:46: report/plots/1/corridor: give lower: and upper: files");
+  // A good section passes (the checks refuse nothing valid).
+  EXPECT_EQ(study_error("deck: deck.k\nreport:\n  title: bending\n  plots:\n    - x: a.csv:t\n"
+                        "      y: {channel: \"a.csv:f\", cfc: 180}\n"),
+            "");
+}
+
 TEST(Study, GridOverDeckParametersReadsTheDeckAgainPerRun) {
   // The deck takes its impact speed from *PARAMETER speed; a grid over parameters/speed must give
   // each run's nodes that speed, read through the deck's own &speed reference.

@@ -1,5 +1,5 @@
 # The report and comparison pages (talus report, talus compare), a library so that tests link it.
-add_library(talus_report STATIC report/svg_plot.cpp report/html_page.cpp report/report_declaration.cpp
+add_library(talus_report STATIC report/svg_plot.cpp report/html_page.cpp
   report/run_results.cpp report/response_curve.cpp report/run_page.cpp report/study_page.cpp
   report/comparison.cpp)
 target_include_directories(talus_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <talus/nearest_name.hpp>
 #include <talus/study.hpp>
 
+#include "report_declaration_parser.hpp"
 #include "study_report_section.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -48,7 +49,10 @@ class StudyParser : private YamlFile {
         study.output_settings = settings(value, key, "outputs", output_setting_names(), &study.output_folder);
       if (key == "plugin_paths") study.plugin_paths = paths(value, key, false);
       if (key == "runs") read_runs(value, study);
-      if (key == "report") study.report_declaration = report_section_text(value, folder_);
+      if (key == "report") {
+        report::parse_report_section(value, file_);  // the checks of `talus report`, before any run
+        study.report_declaration = report_section_text(value, folder_);
+      }
       if (key == "injury") study.injury = parse_injury_section(value, file_);
       if (key == "sensors") read_study_sensors(value, file_, study);
     }

@@ -3,7 +3,7 @@
 // final energies and the energy balance error; as an HTML page, a plain-text table and JSON.
 #pragma once
 
-#include "report_declaration.hpp"
+#include <talus/report_declaration.hpp>
 #include "run_results.hpp"
 
 #include <nlohmann/json.hpp>

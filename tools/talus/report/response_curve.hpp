@@ -3,7 +3,7 @@
 // (corridor bounds, reference) a response is drawn against.
 #pragma once
 
-#include "report_declaration.hpp"
+#include <talus/report_declaration.hpp>
 
 #include <filesystem>
 #include <string>

@@ -2,7 +2,7 @@
 // tables in histories/, histories/erosion.csv, injury.json and report.yaml, each when present.
 #pragma once
 
-#include "report_declaration.hpp"
+#include <talus/report_declaration.hpp>
 
 #include <talus/channel_table.hpp>
 

@@ -1,4 +1,4 @@
-#include "report_declaration.hpp"
+#include "report_declaration_parser.hpp"
 
 #include <talus/nearest_name.hpp>
 #include <talus/sdk/cfc_filter.hpp>
@@ -14,11 +14,10 @@ class DeclarationParser {
  public:
   explicit DeclarationParser(std::filesystem::path file) : file_(std::move(file)) {}
 
-  ReportDeclaration parse(const YAML::Node& document) {
+  /// `root` is the mapping of the declaration's keys (title, plots, notes).
+  ReportDeclaration parse(const YAML::Node& root) {
     ReportDeclaration declaration;
-    if (document.IsNull()) return declaration;
-    YAML::Node root = document;
-    if (root.IsMap() && root["report"]) root = root["report"];
+    if (root.IsNull()) return declaration;
     expect_map(root, "report");
     check_keys(root, {"title", "plots", "notes"}, "report");
     if (root["title"]) declaration.title = scalar(root["title"], "report/title");
@@ -148,7 +147,12 @@ ReportDeclaration read_report_declaration(const std::filesystem::path& file) {
   } catch (const YAML::ParserException& problem) {
     throw InputError({file.string(), problem.mark.line + 1, problem.mark.column + 1}, problem.msg);
   }
-  return DeclarationParser(file).parse(document);
+  if (document.IsMap() && document["report"]) return parse_report_section(document["report"], file);
+  return parse_report_section(document, file);
+}
+
+ReportDeclaration parse_report_section(const YAML::Node& section, const std::filesystem::path& file) {
+  return DeclarationParser(file).parse(section);
 }
 
 }  // namespace talus::report
