@@ -130,6 +130,23 @@ TEST(ReportCommand, StudyFolderGetsAPagePerRunAndAnIndex) {
     EXPECT_NE(index.find("data-name=\"" + name + "\""), std::string::npos);  // overlaid on the index
   }
   EXPECT_NE(index.find("data-name=\"reference\""), std::string::npos);
+
+  // A run page that cannot be read (here a damaged report.yaml of a run that ended normally) is
+  // said on stderr and on the index, the other run keeps its page, and the status is 2.
+  const std::string damaged = run_folders.front().filename().string();
+  std::ofstream(run_folders.front() / "report.yaml") << "report:\n  plts: []\n";
+  const auto again = run_shell_command(std::string(TALUS_EXECUTABLE) + " report " + results.string());
+  EXPECT_EQ(again.exit_code, 2) << again.output;
+  const std::string said = "run " + damaged + ": page could not be read: ";
+  EXPECT_NE(again.output.find("talus: warning: " + said), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("unknown key 'report/plts'"), std::string::npos) << again.output;
+  std::ifstream damaged_stream(results / "report.html");
+  const std::string damaged_index((std::istreambuf_iterator<char>(damaged_stream)),
+                                  std::istreambuf_iterator<char>());
+  EXPECT_NE(damaged_index.find("<p class=\"problem\">" + said), std::string::npos) << damaged_index;
+  EXPECT_EQ(damaged_index.find("href=\"" + damaged + "/report.html\""), std::string::npos);
+  const std::string kept = run_folders.back().filename().string();
+  EXPECT_NE(damaged_index.find("href=\"" + kept + "/report.html\""), std::string::npos);
 }
 
 }  // namespace

@@ -20,7 +20,9 @@ int report_command(const std::vector<std::string>& arguments) {
       "talus report RESULTS_DIR [--out FILE]\n"
       "An HTML page (inline SVG plots, no script, no network) of a run's results: the header of\n"
       "summary.json, the responses of report.yaml, injury.json, histories/erosion.csv, the energy\n"
-      "balance and every history channel. For a study's folder (study.json): a page per run and an index");
+      "balance and every history channel. For a study's folder (study.json): a page per run and an index; a "
+      "run without a page is\n"
+      "named on stderr and on the index, and exits 2 when study.json says that run ended normally");
   std::string folder, output;
   options.add_options()("help,h", "show this help")("out,o", po::value(&output),
                                                     "the page to write (default RESULTS_DIR/report.html)")(
@@ -40,9 +42,13 @@ int report_command(const std::vector<std::string>& arguments) {
   const std::filesystem::path page =
       output.empty() ? std::filesystem::path(folder) / "report.html" : std::filesystem::path(output);
   if (report::is_study_folder(folder)) {
-    const auto pages = report::write_study_report(folder, page);
-    std::cout << "talus: study report in " << page.string() << " (" << pages.size() - 1 << " run pages)\n";
-    return exit_success;
+    const report::StudyReport study = report::write_study_report(folder, page);
+    for (const std::string& problem : study.problems) std::cerr << "talus: warning: " << problem << '\n';
+    std::cout << "talus: study report in " << page.string() << " (" << study.pages.size() - 1
+              << " run pages)\n";
+    // A run that failed is already told by `talus run`'s status; a normal run without a page means
+    // damaged results, and a script must not take the index for complete.
+    return study.normal_run_unreadable ? exit_bad_input : exit_success;
   }
   const report::RunResults results = report::read_run_results(folder);
   const std::string html = report::run_page_html(results);

@@ -25,8 +25,7 @@ std::string json_text(const nlohmann::json& value) {
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_study_report(const std::filesystem::path& folder,
-                                                      const std::filesystem::path& index_file) {
+StudyReport write_study_report(const std::filesystem::path& folder, const std::filesystem::path& index_file) {
   nlohmann::json study;
   {
     std::ifstream stream(folder / "study.json");
@@ -36,7 +35,8 @@ std::vector<std::filesystem::path> write_study_report(const std::filesystem::pat
       throw InputError({(folder / "study.json").string(), 0, 0}, problem.what());
     }
   }
-  std::vector<std::filesystem::path> pages = {index_file};
+  StudyReport report;
+  report.pages = {index_file};
   std::vector<RunResults> runs;
   std::vector<std::vector<std::string>> rows;
   const auto index_folder = std::filesystem::absolute(index_file).parent_path();
@@ -55,11 +55,18 @@ std::vector<std::filesystem::path> write_study_report(const std::filesystem::pat
                                                          std::filesystem::absolute(run_folder))
                                    .generic_string();
       write_text(page, run_page_html(run, back));
-      pages.push_back(page);
+      report.pages.push_back(page);
       link = std::filesystem::relative(std::filesystem::absolute(page), index_folder).generic_string();
       runs.push_back(std::move(run));
-    } catch (const InputError&) {
-      // A run that failed before writing results: listed without a page.
+    } catch (const InputError& problem) {
+      // Listed without a link, and said: a run that failed before writing results, or results
+      // that cannot be read (a bad report.yaml, a removed folder).
+      std::string line = "run ";
+      line += name;
+      line += ": page could not be read: ";
+      line += problem.what();
+      report.problems.push_back(std::move(line));
+      if (entry.value("termination", std::string()) == "normal") report.normal_run_unreadable = true;
     }
     const double error = entry.value("largest_energy_balance_error", 0.0);
     rows.push_back({name, overrides, json_text(entry.value("termination", nlohmann::json())),
@@ -91,6 +98,8 @@ std::vector<std::filesystem::path> write_study_report(const std::filesystem::pat
          << escape_html(row[4]) << "</td></tr>\n";
   }
   html << "</table>\n";
+  for (const std::string& problem : report.problems)
+    html << "<p class=\"problem\">" << escape_html(problem) << "</p>\n";
   if (!runs.empty() && runs.front().declaration && !runs.front().declaration->plots.empty()) {
     std::vector<const RunResults*> all;
     for (const RunResults& run : runs) all.push_back(&run);
@@ -104,7 +113,7 @@ std::vector<std::filesystem::path> write_study_report(const std::filesystem::pat
   }
   html << page_end();
   write_text(index_file, html.str());
-  return pages;
+  return report;
 }
 
 }  // namespace talus::report

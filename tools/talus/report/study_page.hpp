@@ -3,13 +3,24 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace talus::report {
 
-/// Writes the run pages and the index (`index_file`); returns every page written, index first.
-/// Throws InputError for an unreadable study.json.
-std::vector<std::filesystem::path> write_study_report(const std::filesystem::path& folder,
-                                                      const std::filesystem::path& index_file);
+/// What write_study_report wrote and what it could not.
+struct StudyReport {
+  std::vector<std::filesystem::path> pages;  ///< every page written, index first
+  /// "run X: page could not be read: reason", one per run without a page (also on the index).
+  std::vector<std::string> problems;
+  /// Whether a run that study.json records as terminated normally has no page: its results are
+  /// damaged (an unreadable report.yaml, a removed folder), unlike a run that failed.
+  bool normal_run_unreadable = false;
+};
+
+/// Writes the run pages and the index (`index_file`). A run whose page cannot be written is
+/// listed without a link and named in `problems` and on the index. Throws InputError for an
+/// unreadable study.json.
+StudyReport write_study_report(const std::filesystem::path& folder, const std::filesystem::path& index_file);
 
 }  // namespace talus::report
