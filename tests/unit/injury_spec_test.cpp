@@ -189,6 +189,55 @@ TEST(InjuryBindings, ChannelsFromTwoFilesShareTheSpanBothCover) {
       EXPECT_DOUBLE_EQ(result.value, 1.0);  // the angle there: its first sample
     }
   EXPECT_EQ(report.results.size(), 5u);
+  // The angle file ends at 2 ms, a full interval before the elongation's 3 ms: said, with the file,
+  // its channel, where it ends and the end the other file reaches.
+  ASSERT_EQ(report.warnings.size(), 1u);
+  const std::string& warning = report.warnings[0];
+  EXPECT_NE(warning.find((folder / "a.csv").string() +
+                         " (role 'joint.angle': angle) ends at t = 2 ms, before "
+                         "the 3 ms that " +
+                         (folder / "e.csv").string() + " reaches"),
+            std::string::npos)
+      << warning;
+}
+
+TEST(InjuryBindings, AChannelFileThatEndsEarlyIsAWarningInInjuryJson) {
+  // A run whose angle file stops at 1 ms (truncated) while the elongation goes on to 2 ms: the
+  // criterion is evaluated on [0, 1] ms, and the outcome and injury.json say so. Files that end
+  // within one of their own sample intervals of each other (output times that do not line up)
+  // are not truncated: no warning.
+  SpecFiles files(std::string(rupture_head) +
+                  "      channels: {ligament.elongation: \"sensor_1.csv:elongation\", joint.angle: "
+                  "\"angle_1.csv:angle\"}\n");
+  const auto run = files.folder / "run";
+  std::filesystem::create_directories(run / "histories");
+  write_text(run / "histories" / "sensor_1.csv",
+             "# units: t=ms, elongation=mm\nt,elongation\n0,0\n0.5,0.25\n1,0.5\n1.5,0.75\n2,1\n");
+  write_text(run / "histories" / "angle_1.csv", "# units: t=ms, angle=deg\nt,angle\n0,0\n0.5,1\n1,2\n");
+  const talus::InjurySpec spec = talus::read_injury_spec(files.spec_file);
+  const auto registry = builtin_registry();
+  talus::check_injury_spec(spec, *registry);
+  const talus::InjuryRunOutcome truncated = talus::write_run_injury(spec, *registry, run);
+  EXPECT_TRUE(truncated.errors.empty());
+  ASSERT_EQ(truncated.warnings.size(), 1u);
+  EXPECT_NE(truncated.warnings[0].find(
+                "criterion 'ligament_rupture': " + (run / "histories" / "angle_1.csv").string() +
+                " (role 'joint.angle': angle) ends at t = 1 ms, before the 2 ms"),
+            std::string::npos)
+      << truncated.warnings[0];
+  EXPECT_NE(truncated.warnings[0].find("(in criterion 'rupture')"), std::string::npos)
+      << truncated.warnings[0];
+  const auto json = nlohmann::json::parse(read_text(run / "injury.json"));
+  ASSERT_EQ(json["criteria"]["rupture"]["warnings"].size(), 1u);
+  EXPECT_EQ(json["criteria"]["rupture"]["warnings"][0], truncated.warnings[0]);
+
+  write_text(run / "histories" / "angle_1.csv",
+             "# units: t=ms, angle=deg\nt,angle\n0,0\n0.6,1\n1.2,2\n1.8,3\n");  // 0.2 ms short of 2 ms
+  const talus::InjuryRunOutcome aligned = talus::write_run_injury(spec, *registry, run);
+  EXPECT_TRUE(aligned.errors.empty());
+  EXPECT_TRUE(aligned.warnings.empty()) << aligned.warnings.front();
+  EXPECT_FALSE(
+      nlohmann::json::parse(read_text(run / "injury.json"))["criteria"]["rupture"].contains("warnings"));
 }
 
 /// The message of reading a study with this sensors: section on the one-element deck, whose

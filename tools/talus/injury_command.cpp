@@ -98,6 +98,8 @@ int evaluate_run(const std::string& run_folder, const std::string& spec_file, co
   const InjuryRunOutcome outcome = evaluate_run_injury(spec, registry, run_folder);
   std::cout << outcome.json << '\n';
   for (const std::string& error : outcome.errors) std::cerr << "talus injury: " << error << '\n';
+  for (const std::string& warning : outcome.warnings)
+    std::cerr << "talus injury: warning: " << warning << '\n';
   return outcome.errors.empty() ? exit_success : exit_run_failed;
 }
 

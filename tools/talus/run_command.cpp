@@ -99,6 +99,8 @@ int run_command(const std::vector<std::string>& arguments) {
   if (!injury.empty()) {
     const InjuryRunOutcome outcome = write_run_injury(injury, injury_registry, output);
     for (const std::string& error : outcome.errors) std::cerr << "talus: injury: " << error << '\n';
+    for (const std::string& warning : outcome.warnings)
+      std::cerr << "talus: injury: warning: " << warning << '\n';
     injury_errors = outcome.errors.size();
   }
   std::cout << "talus: results in " << std::filesystem::absolute(output).string()

@@ -67,6 +67,10 @@ struct InjuryReport {
   std::vector<InjuryRoleUse> roles;
   double sample_interval = 0.0;  ///< of the grid, in the table's time unit
   std::vector<InjuryResultValue> results;
+  /// With roles on several tables: one line per table that ends before the others by more than
+  /// its own sample interval (a truncated file), naming it, its roles' columns, where it ends and
+  /// the end the others reach; the criterion then saw only the span all cover.
+  std::vector<std::string> warnings;
 };
 
 /// The kind's props in schema order from named values; throws InputError (location `where`)
@@ -86,7 +90,7 @@ InjuryReport evaluate_injury(const talus_injury_kind& kind, const ChannelTable& 
 /// tables and ends at the earliest last time; its interval is options.sample_rate's, else the
 /// finest of the tables' own (as for one table). Grid times are in the time unit of the first
 /// bound role's table, and so are the results' windows. With every role on one table this is
-/// exactly the one-table call.
+/// exactly the one-table call. A table that ends before the others is a warning in the report.
 InjuryReport evaluate_injury(const talus_injury_kind& kind,
                              const std::map<std::string, InjuryRoleSource>& sources,
                              const InjuryOptions& options);

@@ -113,6 +113,9 @@ struct InjuryRunOutcome {
   std::string json;
   size_t evaluated = 0;
   std::vector<std::string> errors;
+  /// The evaluated criteria's warnings (a channel file that ends before the others), each also
+  /// under "warnings" in its injury.json entry.
+  std::vector<std::string> warnings;
 };
 
 /// Evaluates every criterion on <results_folder>/histories (what a run wrote, also when it

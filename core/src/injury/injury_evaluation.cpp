@@ -120,6 +120,38 @@ TableTimes table_times(const ChannelTable& table, const std::string& time_column
   return {&table, times, time_unit};
 }
 
+/// A line for each table that ends before the latest end of the tables by more than its own
+/// median sample interval: its channels are cut there, and the criterion sees only the span
+/// every table covers (the start is not checked: sensors may begin late by design).
+std::vector<std::string> truncation_warnings(const talus_injury_kind& kind,
+                                             const std::vector<TableTimes>& tables,
+                                             const std::map<std::string, InjuryRoleSource>& sources,
+                                             const std::string& time_unit, double shared_end) {
+  std::vector<std::string> warnings;
+  if (tables.size() < 2) return warnings;
+  const TableTimes* longest = &tables.front();
+  for (const TableTimes& entry : tables)
+    if (entry.times.back() > longest->times.back()) longest = &entry;
+  for (const TableTimes& entry : tables) {
+    const double own_interval = grid_interval(entry.times, 0.0, 1.0);
+    if (!(entry.times.back() < longest->times.back() - own_interval)) continue;
+    std::string channels;
+    for (const auto& [role, source] : sources)
+      if (source.table == entry.table) {
+        channels += channels.empty() ? "" : "; ";
+        channels += "role '" + role + "': " + joined(source.columns);
+      }
+    std::ostringstream message;
+    message << "criterion '" << kind.name << "': " << entry.table->file << " (" << channels
+            << ") ends at t = " << entry.times.back() << " " << time_unit << ", before the "
+            << longest->times.back() << " " << time_unit << " that " << longest->table->file
+            << " reaches; the criterion is evaluated up to t = " << shared_end << " " << time_unit
+            << " only, the end every file reaches";
+    warnings.push_back(message.str());
+  }
+  return warnings;
+}
+
 /// values(times) linearly interpolated at start + k interval, k < count, clamped to the last
 /// time: with start at the first time this is sdk::resample_uniform, sample for sample.
 std::vector<double> resample_on_grid(const std::vector<double>& times, const std::vector<double>& values,
@@ -190,6 +222,7 @@ InjuryReport evaluate_on_sources(const talus_injury_kind& kind,
     throw InputError({tables.front().table->file, tables.front().table->header_line, 0},
                      "a criterion needs at least two samples on the uniform grid");
   report.sample_interval = interval;
+  report.warnings = truncation_warnings(kind, tables, sources, time_unit, end);
   const double to_kind_time = unit_conversion_factor(time_unit, kind.time_unit);
   auto times_of = [&](const ChannelTable* table) -> const std::vector<double>& {
     for (const TableTimes& entry : tables)

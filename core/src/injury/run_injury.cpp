@@ -98,7 +98,11 @@ nlohmann::ordered_json evaluate_criterion(const InjurySpec& spec, const InjuryCr
     sources[channel.role] =
         InjuryRoleSource{tables[file].get(), channel.channel.columns, "t", channel.location};
   }
-  return injury_results_object(evaluate_injury(*kind.kind, sources, options));
+  const InjuryReport report = evaluate_injury(*kind.kind, sources, options);
+  // As for errors, the instance is named: the kind alone is ambiguous in a study of several.
+  for (const std::string& warning : report.warnings)
+    entry["warnings"].push_back(warning + " (in criterion '" + criterion.name + "')");
+  return injury_results_object(report);
 }
 
 }  // namespace
@@ -222,6 +226,8 @@ InjuryRunOutcome evaluate_run_injury(const InjurySpec& spec, const PluginRegistr
     try {
       entry["results"] = evaluate_criterion(spec, criterion, registry, histories, tables, entry);
       ++outcome.evaluated;
+      if (entry.contains("warnings"))
+        for (const auto& warning : entry["warnings"]) outcome.warnings.push_back(warning.get<std::string>());
     } catch (const std::exception& error) {
       // One criterion that cannot be evaluated (a file the run did not write, a run that stopped
       // before two samples) leaves the others: it is recorded in its place.

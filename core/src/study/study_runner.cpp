@@ -41,8 +41,13 @@ std::vector<StudyRunResult> run_study(const Study& study, const StudyOptions& op
       Solver solver(model, registry, run_options);
       result.summary = solver.run();
       // The criteria, on what the run wrote (also when it stopped early): injury.json.
-      if (!study.injury.empty())
-        result.injury_errors = write_run_injury(study.injury, registry, result.folder).errors;
+      if (!study.injury.empty()) {
+        const InjuryRunOutcome injury = write_run_injury(study.injury, registry, result.folder);
+        result.injury_errors = injury.errors;
+        if (options.log)
+          for (const std::string& warning : injury.warnings)
+            *options.log << "talus: injury: warning: " << warning << '\n';
+      }
     } catch (const std::exception& error) {
       // The model could not be set up (e.g. an inverted element at these values): record it
       // and go on with the next run.
