@@ -7,15 +7,11 @@
 // Node numbering follows LS-DYNA *ELEMENT_SOLID: 1-4 one face, 5-8 the opposite face.
 #pragma once
 
+#include <talus/sdk/independent_loop.hpp>
+
 /// Marks a loop over the elements of a block: iterations are independent (no aliasing between
-/// the rows it reads and writes), so the compiler may vectorise it. clang (the fuzz build) knows
-/// no ivdep, and its `loop vectorize(assume_safety)` warns wherever it cannot vectorise, so under
-/// clang the mark is empty: g++ is the compiler Talus is tuned with.
-#if defined(__clang__)
-#define TALUS_ELEMENT_LOOP
-#else
-#define TALUS_ELEMENT_LOOP _Pragma("GCC ivdep")
-#endif
+/// the rows it reads and writes), so the compiler may vectorise it (g++ ivdep, see the SDK header).
+#define TALUS_ELEMENT_LOOP TALUS_SDK_INDEPENDENT_LOOP
 
 #include <array>
 #include <cmath>

@@ -7,6 +7,7 @@
 
 #include <talus/abi.h>
 #include <talus/sdk/element.hpp>
+#include <talus/sdk/independent_loop.hpp>
 #include <talus/sdk/tensor_state.hpp>
 
 #include <cstddef>
@@ -33,6 +34,17 @@ struct OnePointMaterialRows {
   uint32_t message_capacity = 0;
 };
 
+/// The offset of row `row` at pitch `pitch`.
+inline std::ptrdiff_t row_offset(uint32_t row, int pitch) {
+  return static_cast<std::ptrdiff_t>(row) * pitch;
+}
+
+/// to[e] = from[e] for e < n; the rows do not overlap (a host block row and an element scratch row).
+inline void copy_row(const double* from, double* to, int n) {
+  TALUS_SDK_INDEPENDENT_LOOP
+  for (int e = 0; e < n; ++e) to[e] = from[e];
+}
+
 /// Calls the block's material at the element's single point. Returns the material's status; on
 /// an error, the failing element goes to block.failed_item. An element whose only point fails is
 /// flagged in element_failed (when the host gives it), with the material's reason in
@@ -40,8 +52,13 @@ struct OnePointMaterialRows {
 inline int call_one_point_solid_material(const talus_element_block& block, const OnePointMaterialRows& rows) {
   const int n = block.n, ld = block.ld, stride = rows.pitch;
   const uint32_t n_state = block.material->n_state_variables;
+  // The copies between the host's block (pitch ld) and the element's scratch rows (pitch stride)
+  // never overlap: each is marked for vectorisation (they were, in hex8, before they moved here).
+  // Each row is copied through its own pointers, read once: the compiler does not vectorise a
+  // loop that reloads a pointer member (a store through a double* could change it, for all it
+  // knows) or indexes with k * stride mixing the unsigned k with the int stride.
   for (uint32_t k = 0; k < n_state; ++k)
-    for (int e = 0; e < n; ++e) rows.state_in[k * stride + e] = block.material_state_old[k * ld + e];
+    copy_row(block.material_state_old + row_offset(k, ld), rows.state_in + row_offset(k, stride), n);
   // Tensor states (a back stress, a history stress) turn with the element like the old stress.
   rotate_tensor_states_of_block(*block.material, rows.rotation, rows.state_in, static_cast<size_t>(stride),
                                 static_cast<size_t>(n));
@@ -83,10 +100,10 @@ inline int call_one_point_solid_material(const talus_element_block& block, const
       std::snprintf(block.message, block.message_capacity, "material '%s': %s", block.material->name,
                     rows.message[0] ? rows.message : "a point failed");
   }
-  for (int c = 0; c < 6; ++c)
-    for (int e = 0; e < n; ++e) block.stress_new[c * ld + e] = rows.stress_out[c * stride + e];
+  for (uint32_t c = 0; c < 6; ++c)
+    copy_row(rows.stress_out + row_offset(c, stride), block.stress_new + row_offset(c, ld), n);
   for (uint32_t k = 0; k < n_state; ++k)
-    for (int e = 0; e < n; ++e) block.material_state_new[k * ld + e] = rows.state_out[k * stride + e];
+    copy_row(rows.state_out + row_offset(k, stride), block.material_state_new + row_offset(k, ld), n);
   return TALUS_STATUS_OK;
 }
 
