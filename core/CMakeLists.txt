@@ -54,6 +54,7 @@ add_library(talus_core SHARED
   src/contact/tie_points.cpp
   src/contact/segment_orientation.cpp
   src/solver/rigid_tied_slaves.cpp
+  src/solver/rigid_body_start_acceleration.cpp
   src/output/mass_report.cpp
   src/solver/nodal_fields.cpp
   src/solver/solid_connectivity.cpp

@@ -154,8 +154,18 @@ TEST(NodeSensors, AccelerometerOnASpinningRigidBodyReadsTheCentripetalAccelerati
   const double centripetal = omega * omega * 20.0;  // towards the axis: local +x
   const double dt = run.solver->next_time_step();   // constant for the free rigid body
   ASSERT_GT(history.rows(), 100u);
-  // Row 0 is skipped: a rigid body's member accelerations are first set by the first step. So is
-  // the last row: its step is shortened to end on ENDTIM, so its h is not that of the others.
+  // Row 0, t = 0: no step yet, so the member's acceleration is the body's from its equations of
+  // motion (rigid_body_start_acceleration.cpp): no force and a principal spin, so omega x (omega
+  // x r), the centripetal omega^2 r towards the axis, local +x. The body's omega is fitted to the
+  // nodal velocities and goes through its inertia's eigen-decomposition, which leaves 4e-12 of
+  // omega^2 r here: 1e-10 is room for that rounding, far below the 2.5e-8 effects checked below.
+  // Before the t = 0 accelerations, row 0 read 0.
+  ASSERT_EQ(history["t"][0], 0.0);
+  EXPECT_NEAR(history["ax"][0], centripetal, 1e-10 * centripetal);
+  EXPECT_NEAR(history["ay"][0], 0.0, 1e-10 * centripetal);
+  EXPECT_NEAR(history["az"][0], 0.0, 1e-10 * centripetal);
+  // From row 1 on, the step's velocity change. The last row is skipped: its step is shortened to
+  // end on ENDTIM, so its h is not that of the others.
   for (size_t row = 1; row + 1 < history.rows(); ++row) {
     // A rigid body's member acceleration is its velocity change over the step, (v(n+1) - v(n)) /
     // dt: the chord of the velocity circle, of length omega^2 r sin(h) / h with h = omega dt / 2,
@@ -174,6 +184,37 @@ TEST(NodeSensors, AccelerometerOnASpinningRigidBodyReadsTheCentripetalAccelerati
   }
 }
 
+TEST(NodeSensors, AccelerometerOnAConstrainedRigidBodyReadsThePrescribedAccelerationFromTheStart) {
+  // The box is held in z (CON1 = 3) under gravity along -z and driven along x by a velocity
+  // ramp v = a0 t (*BOUNDARY_PRESCRIBED_MOTION_RIGID, VAD 0): its acceleration is (a0, 0, 0)
+  // from t = 0 on, the weight carried by the constraint. At t = 0 that is the constraint rows'
+  // acceleration (the ramp's slope, zero in z), after it the velocity change of each step.
+  const double gravity = 9.81e-3, ramp = 0.01;  // mm/ms^2
+  MountedAccelerometer body;
+  const std::string deck = rigid_deck(
+      body.mesh.cards() + rigid_part_cards(1, 1, 7.85e-6, 2.0, 1, 3, 0) +
+          curve_cards(5, {{0.0, 1.0}, {10.0, 1.0}}) + curve_cards(6, {{0.0, 0.0}, {10.0, 10.0 * ramp}}) +
+          "*LOAD_BODY_Z\n" + card({"5", number(gravity)}) + "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n" +
+          card({"1", "1", "0", "6", "1.0"}) + body.cards(3, 0),
+      1.0);
+  TemporaryFolder folder("node_sensors_driven");
+  talus::RunOptions options;
+  options.output_directory = folder.path();
+  auto run = prepare_run(deck, options);
+  ASSERT_EQ(run.solver->run().termination, "normal");
+  const auto history = read_csv(folder / "histories" / "accelerometer_3.csv");
+  ASSERT_GT(history.rows(), 10u);
+  ASSERT_EQ(history["t"][0], 0.0);
+  for (size_t row = 0; row < history.rows(); ++row) {
+    // Local x is -x, local z is -z. The ramp is linear, so each step's velocity change over dt
+    // is a0 exactly and t = 0 gives its slope: rounding only (1e-9 of a0). Without the t = 0
+    // rows, row 0 would read the nodes' f / m: the weight, g along local z, and nothing along x.
+    EXPECT_NEAR(history["ax"][row], -ramp, 1e-9 * ramp) << "t = " << history["t"][row];
+    EXPECT_NEAR(history["ay"][row], 0.0, 1e-9 * ramp) << "t = " << history["t"][row];
+    EXPECT_NEAR(history["az"][row], 0.0, 1e-9 * ramp) << "t = " << history["t"][row];
+  }
+}
+
 TEST(NodeSensors, AccelerometerInFreeFallReadsGravityUnlessIgravRemovesIt) {
   const double gravity = 9.81e-3;  // mm/ms^2
   MountedAccelerometer body;
@@ -188,9 +229,11 @@ TEST(NodeSensors, AccelerometerInFreeFallReadsGravityUnlessIgravRemovesIt) {
   ASSERT_EQ(run.solver->run().termination, "normal");
   const auto with_gravity = read_csv(folder / "histories" / "accelerometer_1.csv");
   const auto without = read_csv(folder / "histories" / "accelerometer_2.csv");
-  for (size_t row = 1; row < with_gravity.rows(); ++row) {
-    // Uniform gravity on a free body: every node falls with -g z exactly (rounding only). Local z
-    // is -z, so IGRAV 0 reads +g there; IGRAV 1 subtracts the body load and reads nothing.
+  ASSERT_EQ(with_gravity["t"][0], 0.0);
+  for (size_t row = 0; row < with_gravity.rows(); ++row) {
+    // Uniform gravity on a free body: every node falls with -g z exactly (rounding only), from
+    // t = 0 on (there the body's F / M). Local z is -z, so IGRAV 0 reads +g there; IGRAV 1
+    // subtracts the body load and reads nothing.
     EXPECT_NEAR(with_gravity["az"][row], gravity, 1e-12);
     EXPECT_NEAR(with_gravity["ax"][row], 0.0, 1e-12);
     EXPECT_NEAR(without["az"][row], 0.0, 1e-12);

@@ -561,7 +561,7 @@ double RigidBodies::rotational_energy(const Body& body) const {
 }
 
 void RigidBodies::start(const NodalVectors& internal_force, const NodalVectors& external_force,
-                        const NodalVectors& position, NodalVectors& velocity) {
+                        const NodalVectors& position, NodalVectors& velocity, NodalVectors& acceleration) {
   for (Body& body : bodies_) gather_member_forces(body, internal_force, external_force, position);
   joints_->apply(*this, position, 0.0);
   stiffnesses_->apply(*this, 0.0, joints_->forces());
@@ -578,6 +578,7 @@ void RigidBodies::start(const NodalVectors& internal_force, const NodalVectors& 
     set_member_angular_velocities(body, body.angular_velocity);
     body.member_velocity.clear();
     for (int32_t node : body.nodes) body.member_velocity.push_back(node_vector(velocity, node));
+    set_start_member_accelerations(body, position, acceleration);
   }
 }
 

@@ -55,9 +55,11 @@ class RigidBodies {
   /// The body a node belongs to, or -1.
   int body_of_node(int32_t node) const { return body_of_node_[static_cast<size_t>(node)]; }
 
-  /// The state at t = 0: forces gathered, constraints applied, member velocities set.
+  /// The state at t = 0: forces gathered, constraints applied, member velocities set, and member
+  /// accelerations a(0) from the initial forces (rigid_body_start_acceleration.cpp), as the
+  /// deformable nodes get f(0) / m.
   void start(const NodalVectors& internal_force, const NodalVectors& external_force,
-             const NodalVectors& position, NodalVectors& velocity);
+             const NodalVectors& position, NodalVectors& velocity, NodalVectors& acceleration);
   /// First half of the cycle from t(n) over dt (see above).
   void begin_step(double time, double dt, const NodalVectors& position, NodalVectors& velocity);
   /// Puts every member node where the body's motion says it is at t(n+1).
@@ -208,6 +210,13 @@ class RigidBodies {
   /// (inertia times velocity).
   static rigid::Vector3 constrained_velocity(const rigid::Matrix3& inertia, const rigid::Vector3& momentum,
                                              const std::vector<Row>& rows);
+  /// Constraint rows on the acceleration (rotation = false) or angular acceleration of a body at
+  /// t = 0: what constraint_rows holds on the velocity, differentiated in time.
+  std::vector<Row> start_acceleration_rows(const Body& body, bool rotation) const;
+  /// Member accelerations at t = 0 from the body's force and torque: A + alpha x r + omega x
+  /// (omega x r), with M A = F and I alpha = T - omega x I omega in the free directions.
+  void set_start_member_accelerations(const Body& body, const NodalVectors& position,
+                                      NodalVectors& acceleration) const;
   rigid::Matrix3 current_inertia(const Body& body) const;
   /// Free rotation over dt with the body's angular momentum held (symmetric splitting).
   void rotate_freely(Body& body, double dt) const;

@@ -139,7 +139,7 @@ Solver::Solver(const Model& model, const PluginRegistry& registry, RunOptions op
   for (size_t k = 0; k < constrained_dofs_.size(); ++k)  // dofs not yet born keep f / m
     if (dof_active_[k])
       acceleration_[constrained_dofs_[k].second][static_cast<size_t>(constrained_dofs_[k].first)] = 0.0;
-  rigid_bodies_->start(internal_force_, external_force_, position_, velocity_);
+  rigid_bodies_->start(internal_force_, external_force_, position_, velocity_, acceleration_);
   double minimum = rigid_bodies_->stable_time_step();
   for (const auto& block : blocks_) minimum = std::min(minimum, block->minimum_time_step);
   next_dt_ = model_.controls.time_step_scale * minimum;
