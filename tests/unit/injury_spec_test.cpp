@@ -193,12 +193,12 @@ TEST(InjuryBindings, ChannelsFromTwoFilesShareTheSpanBothCover) {
   // its channel, where it ends and the end the other file reaches.
   ASSERT_EQ(report.warnings.size(), 1u);
   const std::string& warning = report.warnings[0];
-  EXPECT_NE(warning.find((folder / "a.csv").string() +
-                         " (role 'joint.angle': angle) ends at t = 2 ms, before "
-                         "the 3 ms that " +
-                         (folder / "e.csv").string() + " reaches"),
-            std::string::npos)
-      << warning;
+  // By appends: g++ 12 at -O1 (the tests) warns falsely on one-line concatenations with paths.
+  std::string expected = (folder / "a.csv").string();
+  expected += " (role 'joint.angle': angle) ends at t = 2 ms, before the 3 ms that ";
+  expected += (folder / "e.csv").string();
+  expected += " reaches";
+  EXPECT_NE(warning.find(expected), std::string::npos) << warning;
 }
 
 TEST(InjuryBindings, AChannelFileThatEndsEarlyIsAWarningInInjuryJson) {
@@ -220,11 +220,10 @@ TEST(InjuryBindings, AChannelFileThatEndsEarlyIsAWarningInInjuryJson) {
   const talus::InjuryRunOutcome truncated = talus::write_run_injury(spec, *registry, run);
   EXPECT_TRUE(truncated.errors.empty());
   ASSERT_EQ(truncated.warnings.size(), 1u);
-  EXPECT_NE(truncated.warnings[0].find(
-                "criterion 'ligament_rupture': " + (run / "histories" / "angle_1.csv").string() +
-                " (role 'joint.angle': angle) ends at t = 1 ms, before the 2 ms"),
-            std::string::npos)
-      << truncated.warnings[0];
+  std::string expected = "criterion 'ligament_rupture': ";
+  expected += (run / "histories" / "angle_1.csv").string();
+  expected += " (role 'joint.angle': angle) ends at t = 1 ms, before the 2 ms";
+  EXPECT_NE(truncated.warnings[0].find(expected), std::string::npos) << truncated.warnings[0];
   EXPECT_NE(truncated.warnings[0].find("(in criterion 'rupture')"), std::string::npos)
       << truncated.warnings[0];
   const auto json = nlohmann::json::parse(read_text(run / "injury.json"));
