@@ -55,6 +55,7 @@ add_library(talus_core SHARED
   src/contact/tie_points.cpp
   src/contact/segment_orientation.cpp
   src/solver/rigid_tied_slaves.cpp
+  src/solver/rigid_body_start_acceleration.cpp
   src/output/mass_report.cpp
   src/solver/nodal_fields.cpp
   src/solver/solid_connectivity.cpp
@@ -66,6 +67,7 @@ add_library(talus_core SHARED
   src/study/study_runner.cpp
   src/study/study_index.cpp
   src/study/study_report_section.cpp
+  src/study/report_declaration.cpp
   src/study/study_sensors.cpp
   src/output/field_sampling.cpp
   src/output/field_output.cpp
@@ -91,7 +93,10 @@ install(TARGETS talus_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Standard and third-party headers most of the core's sources include, parsed once (about half of
 # a core file's compile time was parsing them). Never a project header: a source still has to
 # include what it uses, and the public headers are checked without it by the plugins that
-# include them.
-target_precompile_headers(talus_core PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem>
-                          <fstream> <functional> <map> <memory> <optional> <set> <sstream> <string>
-                          <vector> <iostream> <limits> <numbers> <stdexcept>)
+# include them. TALUS_PRECOMPILE_HEADERS=OFF builds without it, which shows a missing standard
+# include (README, "Building").
+if(TALUS_PRECOMPILE_HEADERS)
+  target_precompile_headers(talus_core PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem>
+                            <fstream> <functional> <map> <memory> <optional> <set> <sstream> <string>
+                            <vector> <iostream> <limits> <numbers> <stdexcept>)
+endif()
