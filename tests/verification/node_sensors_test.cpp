@@ -184,6 +184,50 @@ TEST(NodeSensors, AccelerometerOnASpinningRigidBodyReadsTheCentripetalAccelerati
   }
 }
 
+TEST(NodeSensors, AccelerometerOnASpinningBodyDrivenAlongItsOwnAxisReadsTheTurningOfThatAxisFromTheStart) {
+  // The box spins about z at omega with its centre moving at u along y, and
+  // *BOUNDARY_PRESCRIBED_MOTION_RIGID_LOCAL holds its velocity along its own x axis d at 0. d
+  // turns, d' = omega x d, so holding d . V = 0 takes d . A = -(omega x d) . V = -omega u: the
+  // centre runs on a circle, V = u (-sin(omega t), cos(omega t), 0), A = -omega u d, constant
+  // in the body's frame. The member at r = 20 d adds the centripetal -omega^2 r d. Local x is
+  // -d (the spin test above): it reads omega u + omega^2 r. Without the turning term in the
+  // t = 0 rows, row 0 read omega^2 r alone.
+  const double omega = 0.05, speed = 2.0;  // rad/ms, mm/ms
+  MountedAccelerometer body;
+  const std::string deck = rigid_deck(
+      body.mesh.cards() + rigid_part_cards(1, 1, 7.85e-6, 2.0) + "*INITIAL_VELOCITY_GENERATION\n" +
+          card({"1", "2", number(omega), "0", number(speed), "0"}) + card({"0", "0", "0", "0", "0", "1"}) +
+          curve_cards(5, {{0.0, 0.0}, {10.0, 0.0}}) + "*BOUNDARY_PRESCRIBED_MOTION_RIGID_LOCAL\n" +
+          card({"1", "1", "0", "5"}) + body.cards(7, 0),
+      10.0);
+  TemporaryFolder folder("node_sensors_local_motion");
+  talus::RunOptions options;
+  options.output_directory = folder.path();
+  auto run = prepare_run(deck, options);
+  ASSERT_EQ(run.solver->run().termination, "normal");
+  const auto history = read_csv(folder / "histories" / "accelerometer_7.csv");
+  const double expected = omega * speed + omega * omega * 20.0;
+  const double dt = run.solver->next_time_step();
+  ASSERT_GT(history.rows(), 10u);
+  ASSERT_EQ(history["t"][0], 0.0);
+  // Row 0 from the equations of motion: rounding of the fitted omega only (as in the spin test).
+  EXPECT_NEAR(history["ax"][0], expected, 1e-10 * expected);
+  EXPECT_NEAR(history["ay"][0], 0.0, 1e-10 * expected);
+  EXPECT_NEAR(history["az"][0], 0.0, 1e-10 * expected);
+  // Row 1 (t = 0.02 ms, between steps 2 and 3) is a step's velocity change over dt, read in the
+  // frame of t(n+1): the centripetal part is the chord seen from the mid-step, half a step
+  // (h = omega dt / 2 = 1.9e-4 rad) behind, so it shows h omega^2 r along y; the driven part is
+  // along d(n+1), where the step holds d . V. Along x the chord's 2 h^2 / 3 and the speed's loss
+  // of 2 h^2 per step (each step projects V off the turned d) leave 1.6e-8 below omega u +
+  // omega^2 r: 10 h^2 of it (5.5e-8) bounds that. Row 0 without the turning term (omega^2 r =
+  // 0.05) is 0.1 off row 1.
+  const double h = 0.5 * omega * dt, centripetal = omega * omega * 20.0;
+  ASSERT_GT(history["t"][1], 2.0 * dt);
+  EXPECT_NEAR(history["ax"][1], expected, 10.0 * h * h * expected);
+  EXPECT_NEAR(history["ay"][1], h * centripetal, 1e-3 * h * centripetal);
+  EXPECT_NEAR(history["az"][1], 0.0, 1e-10 * expected);
+}
+
 TEST(NodeSensors, AccelerometerOnAConstrainedRigidBodyReadsThePrescribedAccelerationFromTheStart) {
   // The box is held in z (CON1 = 3) under gravity along -z and driven along x by a velocity
   // ramp v = a0 t (*BOUNDARY_PRESCRIBED_MOTION_RIGID, VAD 0): its acceleration is (a0, 0, 0)

@@ -455,8 +455,7 @@ void RigidBodies::set_member_velocities(const Body& body, const NodalVectors& po
   }
 }
 
-std::vector<RigidBodies::Row> RigidBodies::constraint_rows(const Body& body, bool rotation, double time,
-                                                           double dt, bool full_step) const {
+std::vector<RigidBodies::Row> RigidBodies::held_rows(const Body& body, bool rotation) {
   std::vector<Row> rows;
   const std::array<bool, 3>& fixed = rotation ? body.fixed_rotation : body.fixed_translation;
   for (int k = 0; k < 3; ++k)
@@ -465,6 +464,24 @@ std::vector<RigidBodies::Row> RigidBodies::constraint_rows(const Body& body, boo
       row.direction[k] = 1.0;
       rows.push_back(row);
     }
+  return rows;
+}
+
+std::optional<RigidBodies::Row> RigidBodies::motion_row(const Body& body, const RigidPrescribedMotion& motion,
+                                                        bool rotation, double time_half) const {
+  if ((motion.dof >= 3) != rotation) return std::nullopt;
+  if (time_half < motion.birth || time_half > motion.death) return std::nullopt;
+  Row row;
+  row.direction[motion.dof % 3] = 1.0;
+  if (motion.body_axes)  // the global axis of t = 0 carried with the body: R Q^T e_k
+    row.direction =
+        rigid::multiply(body.rotation, rigid::multiply_transposed(body.principal_axes, row.direction));
+  return row;
+}
+
+std::vector<RigidBodies::Row> RigidBodies::constraint_rows(const Body& body, bool rotation, double time,
+                                                           double dt, bool full_step) const {
+  std::vector<Row> rows = held_rows(body, rotation);
   // A motion governs the step when t(n+1/2) is within [BIRTH, DEATH], as for nodes.
   const double time_half = full_step ? time - 0.5 * dt : time + 0.5 * dt;
   const double time_next = full_step ? time : time + dt;
@@ -474,13 +491,9 @@ std::vector<RigidBodies::Row> RigidBodies::constraint_rows(const Body& body, boo
                                     : (from_half ? body.half_velocity : body.velocity);
   for (size_t m : body.motions) {
     const RigidPrescribedMotion& motion = model_.rigid.motions[m];
-    if ((motion.dof >= 3) != rotation) continue;
-    if (time_half < motion.birth || time_half > motion.death) continue;
-    Row row;
-    row.direction[motion.dof % 3] = 1.0;
-    if (motion.body_axes)  // the global axis of t = 0 carried with the body: R Q^T e_k
-      row.direction =
-          rigid::multiply(body.rotation, rigid::multiply_transposed(body.principal_axes, row.direction));
+    std::optional<Row> governing = motion_row(body, motion, rotation, time_half);
+    if (!governing) continue;
+    Row& row = *governing;
     const Curve& curve = model_.curves.at(motion.curve_id);
     switch (motion.kind) {
       case 0:  // velocity

@@ -28,6 +28,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -202,6 +203,15 @@ class RigidBodies {
   void set_member_velocities(const Body& body, const NodalVectors& position, NodalVectors& velocity) const;
   /// The body's angular velocity `omega` on its member nodes' rotational degrees of freedom.
   void set_member_angular_velocities(const Body& body, const rigid::Vector3& omega) const;
+  /// The rows of the CON1/CON2 constraints (rotation = false: translations): each held global
+  /// direction with value 0, on the velocity and on the acceleration alike.
+  static std::vector<Row> held_rows(const Body& body, bool rotation);
+  /// A prescribed motion's row without its value, or nothing if the motion is not of this kind
+  /// (rotation) or does not govern a step of mid-time time_half (BIRTH <= t <= DEATH): the
+  /// direction is the global axis DOF, or for a body-axes motion (_LOCAL) that axis of t = 0
+  /// carried with the body, R Q^T e_k. Shared by constraint_rows and start_acceleration_rows.
+  std::optional<Row> motion_row(const Body& body, const RigidPrescribedMotion& motion, bool rotation,
+                                double time_half) const;
   /// Constraint rows on the velocity (rotation = false) or angular velocity of a body, for the
   /// half step (full_step false, at t(n+1/2), from the state at t(n)) or the full step at t(n+1).
   std::vector<Row> constraint_rows(const Body& body, bool rotation, double time, double dt,

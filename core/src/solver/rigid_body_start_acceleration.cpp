@@ -9,8 +9,14 @@
 //                                                   centre: dL/dt = T with L = I omega)
 //   member       a = A + alpha x r + omega x (omega x r),  r = x - xc
 // In the directions a constraint holds, A and alpha are what the constraint prescribes instead
-// (start_acceleration_rows): zero for CON1/CON2, the time derivative of a prescribed velocity.
+// (start_acceleration_rows): zero for CON1/CON2, the time derivative of a prescribed velocity
+// (for a body-axes motion, less the turning of its axis with the body).
+// Joints are not among these rows: they act from the first step on, so row 0 of a body hanging
+// on a joint reads its unconstrained acceleration (a pendulum released at rest reads free fall).
 #include "rigid_bodies.hpp"
+
+#include <optional>
+#include <vector>
 
 namespace talus {
 
@@ -19,23 +25,12 @@ using rigid::node_vector;
 using rigid::Vector3;
 
 std::vector<RigidBodies::Row> RigidBodies::start_acceleration_rows(const Body& body, bool rotation) const {
-  std::vector<Row> rows;
-  const std::array<bool, 3>& fixed = rotation ? body.fixed_rotation : body.fixed_translation;
-  for (int k = 0; k < 3; ++k)
-    if (fixed[static_cast<size_t>(k)]) {
-      Row row;
-      row.direction[k] = 1.0;  // held: no acceleration
-      rows.push_back(row);
-    }
+  std::vector<Row> rows = held_rows(body, rotation);  // held: no acceleration
   for (size_t m : body.motions) {
     const RigidPrescribedMotion& motion = model_.rigid.motions[m];
-    if ((motion.dof >= 3) != rotation) continue;
-    if (0.0 < motion.birth || 0.0 > motion.death) continue;  // as constraint_rows at t = 0
-    Row row;
-    row.direction[motion.dof % 3] = 1.0;
-    if (motion.body_axes)  // the global axis of t = 0 carried with the body: R Q^T e_k
-      row.direction =
-          rigid::multiply(body.rotation, rigid::multiply_transposed(body.principal_axes, row.direction));
+    std::optional<Row> governing = motion_row(body, motion, rotation, 0.0);  // as constraint_rows at t = 0
+    if (!governing) continue;
+    Row& row = *governing;
     const Curve& curve = model_.curves.at(motion.curve_id);
     switch (motion.kind) {
       case 0:  // velocity: its slope
@@ -48,6 +43,13 @@ std::vector<RigidBodies::Row> RigidBodies::start_acceleration_rows(const Body& b
         row.value = 0.0;
         break;
     }
+    // A body-axes direction d turns with the body, d' = omega x d, so the rate c' of the
+    // prescribed d . V is d . A + (omega x d) . V: d . A = c' - (omega x d) . V. The time loop
+    // meets it, as it holds d(n+1) . V(n+1) = c(n+1) with d(n+1) turned. VAD 1 prescribes d . A
+    // itself (constraint_rows adds it along the current d). About an axis the term is
+    // (omega x d) . omega = 0.
+    if (!rotation && motion.body_axes && motion.kind != 1)
+      row.value -= rigid::dot(rigid::cross(body.angular_velocity, row.direction), body.velocity);
     rows.push_back(row);
   }
   return rows;
