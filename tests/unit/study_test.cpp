@@ -185,6 +185,13 @@ TEST(Study, ReportSectionIsCheckedWhenTheStudyIsRead) {
   EXPECT_EQ(study_error("deck: deck.k\nreport:\n  plots:\n    - x: angle_1.csv:angle\n"
                         "      y: {channel: \"angle_1.csv:moment\", cfc: 200}\n"),
             "study.yaml:5:47: report/plots/1/y/cfc: 200 is not a J211 class (60, 180, 600, 1000)");
+  // A class that is not a whole number in range is refused before it is converted to int:
+  // 1e12, .inf and .nan were undefined conversions, and 180.5 read as 180.
+  for (const std::string cfc : {"180.5", "1e12", ".inf", ".nan", "-60"})
+    EXPECT_EQ(study_error("deck: deck.k\nreport:\n  plots:\n    - x: angle_1.csv:angle\n"
+                          "      y: {channel: \"angle_1.csv:moment\", cfc: " +
+                          cfc + "}\n"),
+              "study.yaml:5:47: report/plots/1/y/cfc: " + cfc + " is not a J211 class (60, 180, 600, 1000)");
   EXPECT_EQ(study_error("deck: deck.k\nreport:\n  plots:\n    - x: angle_1.csv:angle\n      y: moment\n"),
             "study.yaml:5:10: channel 'moment': expected \"file.csv:column\"");
   EXPECT_EQ(study_error("deck: deck.k\nreport:\n  plots:\n    - {x: \"a.csv:t\", y: \"a.csv:f\", corridor: "

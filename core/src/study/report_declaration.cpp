@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace talus::report {
 namespace {
@@ -95,7 +96,10 @@ class DeclarationParser {
     }
     if (node["cfc"]) {
       const double cfc = real(node["cfc"], key + "/cfc");
-      if (cfc != 0 && !sdk::is_cfc_class(static_cast<int>(cfc)))
+      // Checked before the conversion to int: 1e12, .inf or .nan would be undefined to convert,
+      // and 180.5 would silently become 180 (the range is that of `talus injury --cfc`).
+      const bool whole = cfc >= 0.0 && cfc <= 100000.0 && cfc == std::floor(cfc);
+      if (!whole || (cfc != 0 && !sdk::is_cfc_class(static_cast<int>(cfc))))
         throw InputError(location(node["cfc"]), key + "/cfc: " + scalar(node["cfc"], key) +
                                                     " is not a J211 class (60, 180, 600, 1000)");
       declaration.cfc = static_cast<int>(cfc);
