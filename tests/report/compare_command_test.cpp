@@ -137,7 +137,7 @@ TEST(ReportCommand, StudyFolderGetsAPagePerRunAndAnIndex) {
   std::ofstream(run_folders.front() / "report.yaml") << "report:\n  plts: []\n";
   const auto again = run_shell_command(std::string(TALUS_EXECUTABLE) + " report " + results.string());
   EXPECT_EQ(again.exit_code, 2) << again.output;
-  const std::string said = "run " + damaged + ": page could not be read: ";
+  const std::string said = "run " + damaged + ": no page: ";
   EXPECT_NE(again.output.find("talus: warning: " + said), std::string::npos) << again.output;
   EXPECT_NE(again.output.find("unknown key 'report/plts'"), std::string::npos) << again.output;
   std::ifstream damaged_stream(results / "report.html");

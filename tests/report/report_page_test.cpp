@@ -223,8 +223,9 @@ TEST(ReportPage, BadDeclarationNamesTheFileLineAndKey) {
 }
 
 TEST(ReportPage, StudyIndexNamesTheRunsWithoutAPage) {
-  // A study folder with a run that ended normally (run_a, readable), one that failed before
-  // writing anything (broken, no folder) and one that ended normally but whose folder is gone.
+  // A study folder with a run that ended normally (run_a, readable) and one that failed before
+  // writing anything (broken, no folder); then a study.json whose only run ended normally but
+  // whose folder is gone.
   const auto run = results_folder();
   const auto study = run.parent_path();
   std::ofstream(study / "study.json") << R"text({"title": "Three runs", "runs_total": 3, "runs_done": 3,
@@ -232,18 +233,18 @@ TEST(ReportPage, StudyIndexNamesTheRunsWithoutAPage) {
              {"name": "broken", "termination": "error", "reason": "inverted element"}]})text";
   StudyReport report = write_study_report(study, study / "report.html");
   ASSERT_EQ(report.problems.size(), 1u);
-  EXPECT_EQ(report.problems[0].rfind("run broken: page could not be read: ", 0), 0u) << report.problems[0];
+  EXPECT_EQ(report.problems[0].rfind("run broken: no page: ", 0), 0u) << report.problems[0];
   EXPECT_NE(report.problems[0].find("not a results folder"), std::string::npos) << report.problems[0];
   EXPECT_FALSE(report.normal_run_unreadable);  // only a failed run lacks its page
   EXPECT_EQ(report.pages.size(), 2u);          // the index and run_a's page
   std::ifstream stream(study / "report.html");
   const std::string index((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-  EXPECT_NE(index.find("<p class=\"problem\">run broken: page could not be read: "), std::string::npos);
+  EXPECT_NE(index.find("<p class=\"problem\">run broken: no page: "), std::string::npos);
 
   std::ofstream(study / "study.json") << R"text({"runs": [{"name": "gone", "termination": "normal"}]})text";
   report = write_study_report(study, study / "report.html");
   ASSERT_EQ(report.problems.size(), 1u);
-  EXPECT_EQ(report.problems[0].rfind("run gone: page could not be read: ", 0), 0u) << report.problems[0];
+  EXPECT_EQ(report.problems[0].rfind("run gone: no page: ", 0), 0u) << report.problems[0];
   EXPECT_TRUE(report.normal_run_unreadable);
 }
 

@@ -59,11 +59,12 @@ StudyReport write_study_report(const std::filesystem::path& folder, const std::f
       link = std::filesystem::relative(std::filesystem::absolute(page), index_folder).generic_string();
       runs.push_back(std::move(run));
     } catch (const InputError& problem) {
-      // Listed without a link, and said: a run that failed before writing results, or results
-      // that cannot be read (a bad report.yaml, a removed folder).
+      // Listed without a link, and said: a run that failed before writing results, results
+      // that cannot be read (a bad report.yaml, a removed folder), or a page that cannot be
+      // written.
       std::string line = "run ";
       line += name;
-      line += ": page could not be read: ";
+      line += ": no page: ";
       line += problem.what();
       report.problems.push_back(std::move(line));
       if (entry.value("termination", std::string()) == "normal") report.normal_run_unreadable = true;

@@ -11,7 +11,7 @@ namespace talus::report {
 /// What write_study_report wrote and what it could not.
 struct StudyReport {
   std::vector<std::filesystem::path> pages;  ///< every page written, index first
-  /// "run X: page could not be read: reason", one per run without a page (also on the index).
+  /// "run X: no page: reason", one per run without a page (also on the index).
   std::vector<std::string> problems;
   /// Whether a run that study.json records as terminated normally has no page: its results are
   /// damaged (an unreadable report.yaml, a removed folder), unlike a run that failed.
