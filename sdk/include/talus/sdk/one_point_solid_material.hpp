@@ -17,7 +17,10 @@
 namespace talus::sdk {
 
 /// The element's per-point rows the material reads and writes. Each row pointer points to the
-/// first of its components, component c of point e at [c * pitch + e].
+/// first of its components, component c of point e at [c * pitch + e]. They are the element's
+/// own scratch: state_in, state_out and stress_out must not overlap the host block's rows
+/// (material_state_old, material_state_new, stress_new) nor one another, because the copies
+/// between them are marked TALUS_SDK_INDEPENDENT_LOOP (vectorised without alias checks).
 struct OnePointMaterialRows {
   int pitch = 0;                                 // row pitch of the scratch (>= the block's n)
   const double* strain_increment = nullptr;      // 6 rows, the rotated D dt
@@ -34,6 +37,8 @@ struct OnePointMaterialRows {
   uint32_t message_capacity = 0;
 };
 
+namespace detail {
+
 /// The offset of row `row` at pitch `pitch`.
 inline std::ptrdiff_t row_offset(uint32_t row, int pitch) {
   return static_cast<std::ptrdiff_t>(row) * pitch;
@@ -45,11 +50,15 @@ inline void copy_row(const double* from, double* to, int n) {
   for (int e = 0; e < n; ++e) to[e] = from[e];
 }
 
+}  // namespace detail
+
 /// Calls the block's material at the element's single point. Returns the material's status; on
 /// an error, the failing element goes to block.failed_item. An element whose only point fails is
 /// flagged in element_failed (when the host gives it), with the material's reason in
 /// block.message.
 inline int call_one_point_solid_material(const talus_element_block& block, const OnePointMaterialRows& rows) {
+  using detail::copy_row;
+  using detail::row_offset;
   const int n = block.n, ld = block.ld, stride = rows.pitch;
   const uint32_t n_state = block.material->n_state_variables;
   // The copies between the host's block (pitch ld) and the element's scratch rows (pitch stride)
