@@ -52,6 +52,7 @@ add_library(talus_core SHARED
   src/contact/shell_segments.cpp
   src/contact/shell_sides.cpp
   src/contact/contact_erosion.cpp
+  src/contact/initial_penetration_removal.cpp
   src/contact/tie_points.cpp
   src/contact/segment_orientation.cpp
   src/solver/rigid_tied_slaves.cpp

@@ -295,7 +295,8 @@ void ContactInterfaces::sort(Pass& pass, const NodalVectors& position, const Nod
 void ContactInterfaces::run_pass(Interface& interface, Pass& pass, double time, double dt,
                                  const std::vector<double>& mass, const NodalVectors& position,
                                  const NodalVectors& velocity, NodalVectors& force, bool forces_wanted,
-                                 double* deepest, size_t* n_penetrating) {
+                                 double* deepest, size_t* n_penetrating,
+                                 std::vector<std::pair<int32_t, std::array<double, 3>>>* moves_out) {
   const ContactDefinition& definition = *interface.definition;
   const talus_contact_kind& kind = *definition.kind;
   const ContactSide& slave = *pass.slave;
@@ -420,11 +421,15 @@ void ContactInterfaces::run_pass(Interface& interface, Pass& pass, double time, 
     for (size_t a = 0; a < n_slave; ++a)
       if (has_best[a]) pass.initial_penetration[a] = std::max(0.0, -best[a].gap);
   }
-  if (!forces_wanted) {  // the report at t = 0
+  if (!forces_wanted) {  // the report at t = 0, and the moves that would remove the penetrations
     for (size_t a = 0; a < n_slave; ++a)
       if (has_best[a] && best[a].gap < 0.0) {
         ++*n_penetrating;
         *deepest = std::max(*deepest, -best[a].gap);
+        if (moves_out != nullptr)
+          moves_out->push_back({slave.nodes[a],
+                                {-best[a].gap * best[a].normal[0], -best[a].gap * best[a].normal[1],
+                                 -best[a].gap * best[a].normal[2]}});
       }
     return;
   }

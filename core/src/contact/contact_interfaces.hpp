@@ -93,6 +93,11 @@ class ContactInterfaces {
   /// the remaining solids join them. Call once per step, immediately before apply, which counts the
   /// last half-step of work of the nodes that left every side and then forgets them.
   void follow_erosion(const std::vector<ErosionEvent>& erosions);
+  /// *CONTROL_CONTACT IGNORE = 0 (initial_penetration_removal.hpp): moves the slave nodes that
+  /// start behind a master segment onto it in `position`, interface by interface and pass by
+  /// pass, except those `fixed_shape` marks; returns a line per interface that moved nodes.
+  std::vector<std::string> remove_initial_penetrations(NodalVectors& position,
+                                                       const std::vector<uint8_t>& fixed_shape);
 
  private:
   struct Pass {  // one direction of an interface: slave nodes against master segments
@@ -128,7 +133,8 @@ class ContactInterfaces {
             int64_t sort_interval);
   void run_pass(Interface& interface, Pass& pass, double time, double dt, const std::vector<double>& mass,
                 const NodalVectors& position, const NodalVectors& velocity, NodalVectors& force,
-                bool forces_wanted, double* deepest, size_t* n_penetrating);
+                bool forces_wanted, double* deepest, size_t* n_penetrating,
+                std::vector<std::pair<int32_t, std::array<double, 3>>>* moves_out = nullptr);
 
   /// Builds the part and shell-set sides of `interface` again without the deleted solids and
   /// shells, if a side covers one of `eroded_parts` (the parts that lost elements this cycle) or,

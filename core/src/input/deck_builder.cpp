@@ -2,6 +2,7 @@
 // material kind that claims it, counts what nothing answers to, and checks references.
 #include <talus/deck_builder.hpp>
 
+#include "../contact/initial_penetration_removal.hpp"
 #include "card_readers.hpp"
 
 #include <algorithm>
@@ -304,6 +305,10 @@ Model build_model(const Deck& deck, const PluginRegistry& registry, const std::s
   cards::check_rigid_body_references(model);
   cards::check_joint_stiffness_references(model);
   cards::check_inertia_references(model);
+  // *CONTROL_CONTACT IGNORE = 0: slave nodes that start inside a master surface are moved onto
+  // it before anything is built from the geometry.
+  for (std::string& line : remove_initial_penetrations(model))
+    model.input.warnings.push_back(std::move(line));
   return model;
 }
 

@@ -62,8 +62,8 @@ struct Blocks {
   }
 };
 
-/// Runs the deck; returns the mean z displacement and z velocity of the block's bottom nodes at the
-/// end.
+/// Runs the deck; returns the mean z displacement (from where the deck put them, before any
+/// initial penetration was removed) and z velocity of the block's bottom nodes at the end.
 std::pair<double, double> run_block(const Blocks& blocks, const std::string& cards, double end_time) {
   // TSSFAC 0.6: the one-element-thick block has the breathing mode of an isolated one-point hex,
   // stable only below 0.73 h / c.
@@ -81,7 +81,7 @@ std::pair<double, double> run_block(const Blocks& blocks, const std::string& car
   const auto n = static_cast<double>(ids.size());
   for (int64_t id : ids) {
     const auto k = static_cast<size_t>(run.model->nodes.index_of_id.at(id));
-    displacement += (run.solver->positions()[2][k] - run.model->nodes.reference[2][k]) / n;
+    displacement += (run.solver->positions()[2][k] - blocks.block.origin[2]) / n;
     velocity += run.solver->velocities()[2][k] / n;
   }
   return {displacement, velocity};
@@ -193,14 +193,14 @@ TEST(ContactControls, ClockwiseSegmentSetIsTurnedOutOfItsElements) {
   EXPECT_NEAR(sunk, expected_penetration(0.1), 0.02 * expected_penetration(0.1));
 }
 
-TEST(ContactControls, InitialPenetrationPushedOutOrTakenAsTheReference) {
+TEST(ContactControls, InitialPenetrationRemovedOrTakenAsTheReference) {
   // The block starts 0.2 mm inside the base, without gravity, sliding along x at 1 mm/ms (the
   // run's energy must not start from zero: the solver's growth guard compares with it).
   const Blocks blocks(-0.2);
   const std::string sliding =
       node_set_cards(1, blocks.block.nodes_where([](int, int, int) { return true; })) +
       "*INITIAL_VELOCITY\n" + card({"1"}) + card({"1.0"});
-  const auto pushed = run_block(blocks, sliding + contact(), 1.0);
+  const auto removed = run_block(blocks, sliding + contact(), 1.0);
   const auto kept = run_block(
       blocks,
       sliding + contact() + "*CONTROL_CONTACT\n" + card({"0.1"}) + card({"0"}) + card({"0"}) + card({"1"}),
@@ -214,12 +214,15 @@ TEST(ContactControls, InitialPenetrationPushedOutOrTakenAsTheReference) {
                                       card({"0.1"}) + card({"0"}) + card({"0"}) + card({"1"}),
                                   1.0);
   std::printf(
-      "initial penetration 0.2 mm: pushed out by %.3g mm; kept: moved %.3g mm, %.3g mm (MPP), %.3g mm "
-      "(MPP IGNORE 0 under *CONTROL_CONTACT IGNORE 1)\n",
-      pushed.first, kept.first, kept_mpp.first, deferred.first);
-  // IGNORE = 0: the penalty pushes the block out (it leaves upwards).
-  EXPECT_GT(pushed.second, 0.0);
-  EXPECT_GT(pushed.first, 0.1);
+      "initial penetration 0.2 mm: removed, moved %.6g mm (z velocity %.3g mm/ms); kept: moved %.3g mm, "
+      "%.3g mm (MPP), %.3g mm (MPP IGNORE 0 under *CONTROL_CONTACT IGNORE 1)\n",
+      removed.first, removed.second, kept.first, kept_mpp.first, deferred.first);
+  // IGNORE = 0: the bottom nodes are moved onto the base's face before the run (by the 0.2 mm,
+  // to round-off), so the block starts touching and nothing pushes it: no vertical velocity (to
+  // round-off of the gap, 1e-12 mm of spring at most). Pushed out by the penalty instead, as
+  // before, the block left upwards at about 1 mm/ms, 1.29 mm up after 1 ms.
+  EXPECT_NEAR(removed.first, 0.2, 1e-9);
+  EXPECT_NEAR(removed.second, 0.0, 1e-6);
   // IGNORE = 1: the start is the reference, so no force acts and nothing moves (exactly: the
   // penalty acts beyond the initial depth only).
   EXPECT_EQ(kept.first, 0.0);
