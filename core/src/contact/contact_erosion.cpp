@@ -6,7 +6,10 @@
 // the rebuild; a node new to a side starts from the initial state. The search sorts again at the
 // next cycle.
 //
-// Segment sets (SSTYP 0) and node sets (SSTYP 4) are not rebuilt: they are lists the deck gives.
+// A segment set's side (SSTYP 0) is rebuilt when an element one of its segments was taken from
+// (ContactSide::segment_sources) is deleted: that segment leaves, the others stay. A face the
+// deleted solid shared with a remaining one (a segment listed on an inside face) stays, as the
+// remaining solid's face, turned out of it. Node sets (SSTYP 4) are not rebuilt: they are nodes.
 // A rebuild goes through every solid and shell of the model, once per cycle with deletions.
 #include "contact_interfaces.hpp"
 
@@ -93,10 +96,15 @@ bool ContactInterfaces::rebuild_sides(Interface& interface, const std::set<int64
                                       const DeletedElements& eroded_now) {
   const ContactDefinition& definition = *interface.definition;
   const talus_contact_kind& kind = *definition.kind;
-  // Sides built from elements: shell sets (1), part sets (2), parts (3), all parts (5).
-  const auto from_elements = [](int type) { return type == 1 || type == 2 || type == 3 || type == 5; };
-  const auto covers_eroded_part = [&](int type, int64_t id) {
+  // Sides built from elements: segment sets (0), shell sets (1), part sets (2), parts (3), all parts (5).
+  const auto from_elements = [](int type) { return type != 4; };
+  const auto covers_eroded_part = [&](int type, int64_t id, const ContactSide& side) {
     if (type == 5) return true;
+    if (type == 0) {  // a segment set: an element one of its segments was taken from went
+      for (const ContactSide::SegmentSource& source : side.segment_sources)
+        if ((source.shell ? eroded_now.shells : eroded_now.solids).count(source.element_id) > 0) return true;
+      return false;
+    }
     if (type == 3) return eroded_parts.count(id) > 0;
     if (type == 1) {  // a shell set: one of its shells went
       const auto set = model_->shell_sets.find(id);
@@ -111,8 +119,8 @@ bool ContactInterfaces::rebuild_sides(Interface& interface, const std::set<int64
     return false;
   };
   const bool self = (kind.flags & TALUS_CONTACT_SELF) != 0;
-  if (!covers_eroded_part(definition.slave_type, definition.slave_id) &&
-      !covers_eroded_part(definition.master_type, definition.master_id))
+  if (!covers_eroded_part(definition.slave_type, definition.slave_id, interface.first) &&
+      !covers_eroded_part(definition.master_type, definition.master_id, interface.second))
     return false;
   // The slave nodes of each pass before the rebuild, to carry their state over.
   std::vector<std::vector<int32_t>> old_slave_nodes;

@@ -110,9 +110,12 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
   const std::set<int64_t> parts = type == 1 ? std::set<int64_t>{} : chosen_parts(model, contact, id, type);
   // Every face of the chosen solids, keyed by its sorted nodes: a key seen once is exterior.
   std::map<std::array<int32_t, 4>, std::pair<int, ContactSegment>> faces;
+  std::map<std::array<int32_t, 4>, int64_t> solid_of_face;  // the first solid with that face
+  std::set<std::array<int32_t, 4>> eroded_faces;            // faces of the deleted solids
   for (const ElementDefinition& element : model.solids) {
     if (!parts.count(element.part_id)) continue;
-    if (deleted != nullptr && deleted->solids.count(element.id)) continue;  // eroded
+    const bool eroded = deleted != nullptr && deleted->solids.count(element.id) > 0;
+    if (eroded && type != 0) continue;
     const auto part = model.parts.find(element.part_id);
     if (part == model.parts.end()) continue;  // skipped as unsupported
     std::vector<int32_t> nodes;
@@ -137,6 +140,14 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
         element_faces.push_back({nodes[static_cast<size_t>(face[0])], nodes[static_cast<size_t>(face[1])],
                                  nodes[static_cast<size_t>(face[2])], nodes[static_cast<size_t>(face[3])]});
     }
+    if (eroded) {  // a segment set's segment on it leaves with it (below)
+      for (std::array<int32_t, 4> key : element_faces) {
+        if (key[2] == key[3]) key[3] = -1;
+        std::sort(key.begin(), key.end());
+        eroded_faces.insert(key);
+      }
+      continue;
+    }
     // Volume by the divergence theorem over the faces: V = sum (centroid . area vector) / 3.
     double volume = 0.0;
     for (const auto& face : element_faces) {
@@ -158,6 +169,7 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
       std::sort(key.begin(), key.end());
       auto [entry, inserted] = faces.try_emplace(key, 0, segment);
       ++entry->second.first;
+      solid_of_face.try_emplace(key, element.id);
     }
   }
   std::vector<ContactSegment> chosen;
@@ -180,17 +192,29 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
       std::sort(key.begin(), key.end());
       const auto found = faces.find(key);
       if (found != faces.end()) {  // a face of a solid, even where it is a shell's nodes as well
+        if (thickness.given > 0.0)
+          throw InputError(contact.location, contact.keyword + ": " + (slave ? "SST" : "MST") +
+                                                 " (a contact thickness) is applied to shell segments only, "
+                                                 "and the side (id " +
+                                                 std::to_string(id) + ") has faces of solids");
         ContactSegment segment = found->second.second;
         segment.nodes = oriented_segment(face, segment.nodes, found->second.first);  // out of its element
         chosen.push_back(segment);
+        side.segment_sources.push_back({false, solid_of_face.at(key)});
         continue;
       }
+      // A face only of deleted solids: it left with them (a face they shared with a remaining
+      // solid was found above, as that one's, turned out of it).
+      if (eroded_faces.count(key)) continue;
       // A shell's mid-surface, whatever order and corner the segment starts from: the shell's
       // segment (two-sided, so the order does not matter), with this side's contact thickness.
       if (shell_of_key.empty())
         for (size_t k = 0; k < model.shells.size(); ++k)
           shell_of_key.try_emplace(shell_key(model, model.shells[k]), k);
       const auto shell = shell_of_key.find(key);
+      if (shell != shell_of_key.end() && deleted != nullptr &&
+          deleted->shells.count(model.shells[shell->second].id))
+        continue;  // eroded
       ContactSegment segment;
       if (shell == shell_of_key.end() ||
           !make_shell_segment(model, contact, model.shells[shell->second], thickness, segment))
@@ -199,6 +223,7 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
                              " " + std::to_string(nodes[1]) + " " + std::to_string(nodes[2]) + " " +
                              std::to_string(nodes[3]) + " is neither a face of a solid element nor a shell");
       chosen.push_back(segment);
+      side.segment_sources.push_back({true, model.shells[shell->second].id});
     }
   } else if (type == 1) {
     // *SET_SHELL: those shells only, each checked to be one.
@@ -208,11 +233,14 @@ ContactSide build_contact_side(const Model& model, const ContactDefinition& cont
                                              " 1: shell set " + std::to_string(id) +
                                              " is not defined (*SET_SHELL)");
     if (set->second.element_ids.empty())
-      throw InputError(contact.location, contact.keyword + ": shell set " + std::to_string(id) + " (" +
+      throw InputError(contact.location, contact.keyword + ": " + (slave ? "SSTYP" : "MSTYP") +
+                                             " 1: shell set " + std::to_string(id) + " (" +
                                              set->second.location.to_string() + ") is empty");
     std::map<int64_t, size_t> shell_of_id;
     for (size_t k = 0; k < model.shells.size(); ++k) shell_of_id.try_emplace(model.shells[k].id, k);
+    std::set<int64_t> taken;  // a shell listed twice is one segment
     for (int64_t element_id : set->second.element_ids) {
+      if (!taken.insert(element_id).second) continue;
       const auto shell = shell_of_id.find(element_id);
       if (shell == shell_of_id.end())
         throw InputError(contact.location, contact.keyword + ": shell set " + std::to_string(id) + " (" +

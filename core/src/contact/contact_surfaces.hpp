@@ -39,6 +39,14 @@ struct ContactSide {
   std::vector<double> node_bulk_modulus, node_area, node_element_volume;
   /// Per node of `nodes`: of that segment too, its max diagonal and half thickness (0 for solids).
   std::vector<double> node_max_diagonal, node_half_thickness;
+  /// A segment set's side (SSTYP 0): per segment, the element it was taken from, so that an
+  /// erosion rebuilds the side only when one of them is deleted (contact_erosion.cpp). A face of
+  /// two solids names the first in model order. Empty for the other sides.
+  struct SegmentSource {
+    bool shell = false;  ///< a shell's id, else a solid's
+    int64_t element_id = 0;
+  };
+  std::vector<SegmentSource> segment_sources;
 };
 
 /// Elements deleted by erosion, by family (contact_erosion.cpp): a solid and a shell may have the

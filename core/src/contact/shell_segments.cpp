@@ -104,8 +104,8 @@ void add_shell_segments(const Model& model, const ContactDefinition& contact, co
 
 std::vector<double> node_set_half_thickness(const Model& model, const std::vector<int32_t>& nodes,
                                             const ShellContactThickness& thickness) {
-  std::vector<double> half(nodes.size(), thickness.given > 0.0 ? 0.5 * thickness.given : 0.0);
-  if (thickness.given > 0.0 || nodes.empty()) return half;
+  std::vector<double> half(nodes.size(), 0.0);
+  if (nodes.empty()) return half;
   std::vector<uint8_t> found(nodes.size(), 0);  // `nodes` is ascending: binary search
   for (const ElementDefinition& shell : model.shells) {
     const auto part = model.parts.find(shell.part_id);
@@ -119,7 +119,9 @@ std::vector<double> node_set_half_thickness(const Model& model, const std::vecto
       const auto k = static_cast<size_t>(at - nodes.begin());
       if (found[k]) continue;  // the first shell in model order
       found[k] = 1;
-      half[k] = 0.5 * thickness.scale * shell_thickness(section->second, shell);
+      // SST replaces the shell's thickness, on shell nodes only (LS-DYNA's SST is for shells).
+      half[k] = thickness.given > 0.0 ? 0.5 * thickness.given
+                                      : 0.5 * thickness.scale * shell_thickness(section->second, shell);
     }
   }
   return half;

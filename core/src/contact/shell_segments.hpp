@@ -40,8 +40,9 @@ void add_shell_segments(const Model& model, const ContactDefinition& contact, co
                         const std::set<int64_t>* deleted_shells = nullptr);
 
 /// A node-set slave side (SSTYP 4): per node of `nodes` (model node indices, ascending), half its contact
-/// thickness. SST / 2 where SST > 0 (it replaces the shells'); else half of SFST times the
-/// thickness of the first shell, in model order, the node belongs to; 0 for a node on no shell.
+/// thickness: for a node on a shell, SST / 2 where SST > 0 (it replaces the shells'), else half of
+/// SFST times the thickness of the first shell, in model order, the node belongs to; 0 for a node
+/// on no shell, SST or not (LS-DYNA's SST applies to shell contact only).
 std::vector<double> node_set_half_thickness(const Model& model, const std::vector<int32_t>& nodes,
                                             const ShellContactThickness& thickness);
 

@@ -148,13 +148,17 @@ void read_contact(const KeywordBlock& block, const KeywordName& given_name, cons
   require_lines(block, start + 3, "cards 1 to 3 (SSID ..., FS ..., SFS ...)");
 
   FieldReader first(block.lines[start], block);
-  contact.slave_id = first.next_id(10, IdFamily::set, "SSID");
+  // SSID/MSID as read: the include offset is the part's (IDPOFF) for a part (type 3), else the
+  // set's (IDSOFF), applied once the types are read (side_id_family below).
+  contact.slave_id = first.next_integer(10, 0, "SSID");
   contact.location = first.last_location();
-  contact.master_id = first.next_id(10, IdFamily::set, "MSID");
+  const int64_t master_id_read = first.next_integer(10, 0, "MSID");
   // Single surface (TALUS_CONTACT_SELF): the slave side is also the master side; LS-DYNA ignores
   // MSID and MSTYP there. It needs segments, so not a node set.
   const bool self = (kind.flags & TALUS_CONTACT_SELF) != 0;
   contact.slave_type = read_side_type(first, block, "SSTYP", !self);
+  const auto side_id_family = [](int type) { return type == 3 ? IdFamily::part : IdFamily::set; };
+  contact.slave_id = block.shifted(side_id_family(contact.slave_type), contact.slave_id);
   if (self) {
     (void)first.next_int32(10, 0, "MSTYP");
     if (contact.slave_id == 0) contact.slave_type = 5;  // LS-DYNA: SSID = 0 is every part
@@ -162,6 +166,7 @@ void read_contact(const KeywordBlock& block, const KeywordName& given_name, cons
     contact.master_type = contact.slave_type;
   } else {
     contact.master_type = read_side_type(first, block, "MSTYP", false);
+    contact.master_id = block.shifted(side_id_family(contact.master_type), master_id_read);
   }
   for (const char* box : {"SBOXID", "MBOXID"})
     if (first.next_id(10, IdFamily::define, box) != 0)

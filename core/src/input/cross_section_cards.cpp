@@ -121,16 +121,21 @@ void read_set_solid(const KeywordBlock& block, const KeywordName& name, Model& m
   FieldReader head(block.lines[start], block);
   set.id = head.next_id(10, IdFamily::set, "SID");
   set.location = head.last_location();
+  if (set.id <= 0) throw InputError(set.location, "*SET_SOLID: SID must be positive");
   for (size_t k = start + 1; k < block.lines.size(); ++k) {
     if (is_blank(block.lines[k])) continue;
     FieldReader fields(block.lines[k], block);
     for (int item = 0; item < 8; ++item) {
       const int64_t id = fields.next_integer(10, 0, "K");
+      if (id < 0)
+        throw InputError(fields.last_location(), "*SET_SOLID " + std::to_string(set.id) + ": element id " +
+                                                     std::to_string(id) + " is negative");
       if (id > 0) set.element_ids.push_back(block.shifted(IdFamily::element, id));
     }
   }
   if (model.solid_sets.count(set.id))
-    throw InputError(set.location, "solid set " + std::to_string(set.id) + " is defined twice");
+    throw InputError(set.location, "solid set " + std::to_string(set.id) + " is defined twice (first at " +
+                                       model.solid_sets.at(set.id).location.to_string() + ")");
   model.solid_sets[set.id] = set;
 }
 

@@ -18,6 +18,7 @@ void read_set_segment(const KeywordBlock& block, const KeywordName& name, Model&
   FieldReader head(block.lines[start], block);
   set.id = head.next_id(10, IdFamily::set, "SID");
   set.location = head.last_location();
+  if (set.id <= 0) throw InputError(set.location, "*SET_SEGMENT: SID must be positive");
   for (size_t k = start + 1; k < block.lines.size(); ++k) {
     if (is_blank(block.lines[k])) continue;
     FieldReader fields(block.lines[k], block);
@@ -35,7 +36,8 @@ void read_set_segment(const KeywordBlock& block, const KeywordName& name, Model&
   if (set.segments.empty())
     throw InputError(set.location, "*SET_SEGMENT " + std::to_string(set.id) + " has no segments");
   if (model.segment_sets.count(set.id))
-    throw InputError(set.location, "segment set " + std::to_string(set.id) + " is defined twice");
+    throw InputError(set.location, "segment set " + std::to_string(set.id) + " is defined twice (first at " +
+                                       model.segment_sets.at(set.id).location.to_string() + ")");
   model.segment_sets[set.id] = set;
 }
 

@@ -143,7 +143,7 @@ void Solver::step() {
 
   compute_forces(time_next, dt);
   if (!contacts_->empty()) {  // contact forces join the nodal force; their work is contact energy
-    contacts_->follow_erosion(erosions_);  // faces exposed by eroded solids join the surfaces
+    contacts_->follow_erosion(erosions_);  // eroded solids and shells leave, exposed faces join
     contacts_->apply(time_next, dt, cycle_, mass_, position_, velocity_, internal_force_);
   }
   // Rigid walls act on the motion the other forces would give: their forces join the nodal

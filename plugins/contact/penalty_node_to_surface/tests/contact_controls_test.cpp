@@ -126,6 +126,22 @@ TEST(ContactControls, SegmentSetAsMasterSideCarriesTheBlock) {
   EXPECT_NEAR(sunk, expected_penetration(0.1), 0.02 * expected_penetration(0.1));
 }
 
+// SST of a node-set slave side (SSTYP 4) applies to the nodes on shells only (LS-DYNA's SST is for
+// shell contact): the block's bottom nodes, on no shell, given as node set 3 with SST = 4 mm, rest
+// on the base's face as with no SST, with the penetration W / 9k of the test above (its 2 %
+// settling bound). Before, each node got SST / 2 = 2 mm and the block was held (thrown) 2 mm up.
+TEST(ContactControls, SstOfANodeSetSlaveIsForItsShellNodesOnly) {
+  const Blocks blocks(0.0);
+  const std::string cards =
+      gravity_cards + node_set_cards(3, blocks.block.nodes_where([](int, int, int k) { return k == 0; })) +
+      "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) + card({"3", "2", "4", "3"}) +
+      card({"0", "0", "0", "0", "20"}) + card({"1", "1", "4.0"});
+  const double sunk = -run_block(blocks, cards, 15.0).first;
+  std::printf("resting block's nodes as a node set with SST 4 mm: penetration %.5g mm (W / 9k %.5g)\n", sunk,
+              expected_penetration(0.1));
+  EXPECT_NEAR(sunk, expected_penetration(0.1), 0.02 * expected_penetration(0.1));
+}
+
 // Shell segment stiffness (CRITERIA.md): k = SLSFAC SFM K A / (max diagonal). The block rests,
 // from t = 0 touching, on a fixed plate of 4 x 4 shells (5 mm, t = 2 mm, the block's material)
 // whose contact surface is t/2 = 1 mm above its mid-surface z = 0; the slave side is the node

@@ -6,9 +6,12 @@
 #include "test_support.hpp"
 #include "tet_mesh.hpp"
 
+#include <talus/deck_builder.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <numeric>
 #include <sstream>
 
@@ -322,7 +325,7 @@ std::string plate_shell_set(int64_t id, int i_from, int i_to, int j_from, int j_
 // SSTYP/MSTYP 1: a *SET_SHELL_LIST of the four shells under the block (of the plate's sixteen) is
 // the master side: it stops the block at their contact surface from either side, as the plate
 // part does (the bounds of ShellSegmentsAreTwoSidedWithHalfTheThicknessAsOffset: the shells are
-// the same, so is the penalty). Without SSTYP 1 the card is refused.
+// the same, so is the penalty).
 TEST(PenaltyContact, ShellSetAsMasterSideIsTwoSidedWithItsThickness) {
   for (const double direction : {-1.0, 1.0}) {
     double rebound = 0.0;
@@ -362,8 +365,29 @@ TEST(PenaltyContact, ShellSetSidesThatAreNoShellsAreRefused) {
   EXPECT_NE(solid.find("element 1,"), std::string::npos) << solid;
   EXPECT_NE(solid.find("not a shell"), std::string::npos) << solid;
   const std::string empty = message(card({"1", "7", "3", "1"}), "*SET_SHELL\n" + card({"7"}));
-  EXPECT_NE(empty.find("shell set 7"), std::string::npos) << empty;
+  EXPECT_NE(empty.find("MSTYP 1: shell set 7"), std::string::npos) << empty;
   EXPECT_NE(empty.find("is empty"), std::string::npos) << empty;
+  // The set cards themselves: SID blank or 0 and a negative element id are refused at the field
+  // (line 2 of the set block is the SID card; the ids are on the line after it), a set defined
+  // twice names the first definition. Before, SID 0 was taken and negative ids were dropped.
+  const std::string set_id =
+      message(card({"1", "7", "3", "1"}), "*SET_SHELL_LIST\n" + card({"0"}) + card({"1001"}));
+  EXPECT_NE(set_id.find("SID must be positive"), std::string::npos) << set_id;
+  EXPECT_NE(set_id.find("test.k:"), std::string::npos) << set_id;
+  const std::string negative =
+      message(card({"1", "7", "3", "1"}), "*SET_SHELL_LIST\n" + card({"7"}) + card({"1001", "-1002"}));
+  EXPECT_NE(negative.find("element id -1002 is negative"), std::string::npos) << negative;
+  EXPECT_NE(negative.find(":11:"), std::string::npos) << negative;  // K2's column, 11
+  const std::string twice =
+      message(card({"1", "7", "3", "1"}), "*SET_SHELL_LIST\n" + card({"7"}) + card({"1001"}) +
+                                              "*SET_SHELL_LIST\n" + card({"7"}) + card({"1002"}));
+  EXPECT_NE(twice.find("shell set 7 is defined twice (first at test.k:"), std::string::npos) << twice;
+  for (const char* keyword : {"*SET_SEGMENT\n", "*SET_SOLID\n"}) {
+    const std::string zero = message(card({"1"}), keyword + card({"0"}) + card({"1", "2", "3", "4"}));
+    EXPECT_NE(zero.find("SID must be positive"), std::string::npos) << zero;
+  }
+  const std::string negative_solid = message(card({"1"}), "*SET_SOLID\n" + card({"7"}) + card({"1", "-2"}));
+  EXPECT_NE(negative_solid.find("element id -2 is negative"), std::string::npos) << negative_solid;
 }
 
 /// *SET_SEGMENT 5 of the plate's 16 shells, each listed from another corner and every other one
@@ -668,8 +692,14 @@ struct ShellPlateErosion {
   size_t eroded = 0;
 };
 
-/// `shell_set_master`: the master side is *SET_SHELL_LIST 3 of the plate's 32 shells (MSTYP 1).
-ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shell_set_master) {
+/// How the plate is given as the master side.
+enum class PlateMaster {
+  part_set,     ///< part set 2 of the eroding and elastic shells' parts (MSTYP 2)
+  shell_set,    ///< *SET_SHELL_LIST 3 of the plate's 32 shells (MSTYP 1)
+  segment_set,  ///< *SET_SEGMENT 3 of the plate's 32 shells' nodes (MSTYP 0)
+};
+
+ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, PlateMaster master) {
   const double speed = 30.0, end_time = 0.6, offset = 0.5;
   BoxMesh a, b;
   a.nx = a.ny = 2;
@@ -690,11 +720,12 @@ ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shel
       if (i == 0 || i == 8 || j == 0 || j == 4) edge.push_back(1001 + i + 9 * j);
     }
   plate += "*ELEMENT_SHELL\n";
-  std::string shell_set = "*SET_SHELL_LIST\n" + card({"3"});
+  std::string shell_set = "*SET_SHELL_LIST\n" + card({"3"}), segment_set = "*SET_SEGMENT\n" + card({"3"});
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 8; ++i) {
       const int n = 1001 + i + 9 * j;
       shell_set += card({integer(1001 + i + 8 * j)});  // one id a line
+      segment_set += card({integer(n), integer(n + 1), integer(n + 10), integer(n + 9)});
       const int part = (i == 1 || i == 2) && (j == 1 || j == 2) ? 2 : 3;
       std::snprintf(line, sizeof(line), "%8d%8d%8d%8d%8d%8d\n", 1001 + i + 8 * j, part, n, n + 1, n + 10,
                     n + 9);
@@ -713,9 +744,12 @@ ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shel
       "*SET_PART_LIST\n" + card({"2"}) + card({"2", "3"}) + node_set_cards(1, projectiles) +
       "*INITIAL_VELOCITY\n" + card({"1"}) + card({"0", "0", number(-speed)}) + node_set_cards(2, edge) +
       "*BOUNDARY_SPC_SET\n" + card({"2", "0", "1", "1", "1", "1", "1", "1"}) +
-      (shell_set_master ? shell_set : "") + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" + card({"1"}) +
-      card({"1", shell_set_master ? "3" : "2", "2", shell_set_master ? "1" : "2"}) + card({"0"}) +
-      card({"1"}) + "*END\n";
+      (master == PlateMaster::shell_set ? shell_set : "") +
+      (master == PlateMaster::segment_set ? segment_set : "") + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID\n" +
+      card({"1"}) +
+      card({"1", master == PlateMaster::part_set ? "2" : "3", "2",
+            master == PlateMaster::part_set ? "2" : (master == PlateMaster::shell_set ? "1" : "0")}) +
+      card({"0"}) + card({"1"}) + "*END\n";
   auto run = prepare_run(deck);
   const auto index = [&](int64_t id) { return static_cast<size_t>(run.model->nodes.index_of_id.at(id)); };
   const size_t a_bottom = index(a.node_id(1, 1, 0)), b_bottom = index(b.node_id(1, 1, 0));
@@ -749,8 +783,11 @@ ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shel
       "projectiles on a shell plate (%s, FAIL %.3g): %zu shells eroded; A: bottom at z = %.2f mm, momentum "
       "%.2f of the initial, %.6f of that after the erosion; B: momentum %.2f of the initial, closest %.3f mm "
       "over the plate\n",
-      shell_set_master ? "master a shell set" : "master a part set", failure_strain, result.eroded,
-      result.a_bottom, result.a_speed, result.a_after_erosion, result.b_momentum, result.b_closest);
+      master == PlateMaster::part_set    ? "master a part set"
+      : master == PlateMaster::shell_set ? "master a shell set"
+                                         : "master a segment set",
+      failure_strain, result.eroded, result.a_bottom, result.a_speed, result.a_after_erosion,
+      result.b_momentum, result.b_closest);
   return result;
 }
 
@@ -761,11 +798,12 @@ ShellPlateErosion projectiles_on_eroding_shells(double failure_strain, bool shel
 // straining the shells to FAIL = 5 % plastic strain at both points through the thickness). When the deleted
 // shells stayed on the surface (checked by leaving them there), A bounced back: bottom at z = +4.3 mm,
 // momentum -0.23 of the initial. B, over the elastic shells, which stay, bounces back (the momentum turns)
-// without reaching the plate's mid-surface under it. The same with the plate given as a shell set (MSTYP 1):
-// that side is rebuilt too.
+// without reaching the plate's mid-surface under it. The same with the plate given as a shell set (MSTYP 1)
+// or as a segment set of its shells' nodes (MSTYP 0): those sides are rebuilt too (the segment set's
+// without the segments taken from the deleted shells; before, they stayed and A bounced back).
 TEST(PenaltyContact, ErodedShellsLeaveTheSurfaceAndTheOthersStillPush) {
-  for (const bool shell_set_master : {false, true}) {
-    const ShellPlateErosion eroding = projectiles_on_eroding_shells(0.05, shell_set_master);
+  for (const PlateMaster master : {PlateMaster::part_set, PlateMaster::shell_set, PlateMaster::segment_set}) {
+    const ShellPlateErosion eroding = projectiles_on_eroding_shells(0.05, master);
     EXPECT_EQ(eroding.eroded, 4u);  // the four shells under A, none of the elastic ones
     EXPECT_LT(eroding.a_bottom, -5.0);
     EXPECT_GT(eroding.a_speed, 0.0);
@@ -876,14 +914,61 @@ TEST(PenaltyContact, UnsupportedFieldsAreRefusedByName) {
   const std::string thickness = message(contact_cards("NODES_TO_SURFACE", 0.0, 0.0, card({"1", "1", "0.5"})));
   EXPECT_NE(thickness.find("SST"), std::string::npos) << thickness;
   EXPECT_NE(thickness.find("test.k:"), std::string::npos) << thickness;
-  const std::string segment_set = message("*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n" +
-                                          card({"1", "2", "1", "3"}) + card({"0"}) + card({"1"}));
-  EXPECT_NE(segment_set.find("SSTYP"), std::string::npos) << segment_set;
+  const std::string undefined_shell_set = message("*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n" +
+                                                  card({"1", "2", "1", "3"}) + card({"0"}) + card({"1"}));
+  EXPECT_NE(undefined_shell_set.find("SSTYP"), std::string::npos) << undefined_shell_set;
+  // MST on a segment set of solid faces (b's bottom face) is refused as on a part; before, it was
+  // taken and left unused.
+  const std::string face = "*SET_SEGMENT\n" + card({"5"}) +
+                           card({integer(b.node_id(0, 0, 0)), integer(b.node_id(0, 1, 0)),
+                                 integer(b.node_id(1, 1, 0)), integer(b.node_id(1, 0, 0))});
+  const std::string face_thickness =
+      message(face + "*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n" + card({"1", "5", "3", "0"}) + card({"0"}) +
+              card({"1", "1", "0", "0.5"}));
+  EXPECT_NE(face_thickness.find("MST (a contact thickness) is applied to shell segments only"),
+            std::string::npos)
+      << face_thickness;
+  EXPECT_NE(face_thickness.find("has faces of solids"), std::string::npos) << face_thickness;
+  EXPECT_NE(face_thickness.find("test.k:"), std::string::npos) << face_thickness;
   const std::string soft = message(contact_cards("NODES_TO_SURFACE", 0.0, 0.0) + card({"2"}));
   EXPECT_NE(soft.find("SOFT"), std::string::npos) << soft;
   const std::string penmax =
       message(contact_cards("NODES_TO_SURFACE", 0.0, 0.0) + card({"1"}) + card({"0.5"}));
   EXPECT_NE(penmax.find("PENMAX"), std::string::npos) << penmax;
+}
+
+// SSID/MSID in an *INCLUDE_TRANSFORM take the offset of what they name: IDPOFF for a part
+// (SSTYP/MSTYP 3), IDSOFF for a set. The include holds two blocks (parts 1 and 2, node set 3 of
+// block a's nodes) and a contact of node set 3 (SSTYP 4) on part 2 (MSTYP 3); IDPOFF 20, IDSOFF 50:
+// the sides are node set 53 and part 22. Before, MSID became 52 too (no such part: refused).
+TEST(PenaltyContact, IncludeTransformShiftsAPartSideByIdpoffAndASetSideByIdsoff) {
+  BoxMesh a, b;
+  b.first_node = 101;
+  b.first_element = 101;
+  b.part = 2;
+  b.origin = {1.5, 0.0, 0.0};
+  TemporaryFolder folder("contact_include_transform");
+  write_text(folder.path() / "bodies.k",
+             a.cards() + b.cards() + two_part_cards(1e-6, 0.01, 0.3) +
+                 node_set_cards(3, a.nodes_where([](int, int, int) { return true; })) +
+                 "*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n" + card({"3", "2", "4", "3"}) + card({"0"}) +
+                 card({"1"}));
+  std::string main_deck = "*KEYWORD\n*CONTROL_TERMINATION\n";
+  main_deck += card({"1.0"});
+  main_deck += "*INCLUDE_TRANSFORM\nbodies.k\n";
+  main_deck += card({"0", "0", "20", "0", "50"}) + card({"0"}) + card({"1.0", "1.0", "1.0"}) + card({"0"});
+  main_deck += "*END\n";
+  const std::filesystem::path main_file = folder.path() / "main.k";
+  write_text(main_file, main_deck);
+  const auto registry = builtin_registry();
+  const talus::Model model =
+      talus::build_model(talus::read_deck_file(main_file, {}), *registry, main_file.string());
+  ASSERT_EQ(model.contacts.size(), 1u);
+  EXPECT_EQ(model.contacts[0].slave_id, 53);   // node set 3 + IDSOFF
+  EXPECT_EQ(model.contacts[0].master_id, 22);  // part 2 + IDPOFF
+  EXPECT_TRUE(model.parts.count(22));
+  talus::Solver solver(model, *registry, talus::RunOptions{});  // builds the sides: both found
+  EXPECT_EQ(solver.run().termination, "normal");
 }
 
 }  // namespace
