@@ -306,14 +306,19 @@ std::string strip_shell_set(int i_from, int i_to) {
 }
 
 // SSTYP 1 on the single surface card: the strip's shells as a *SET_SHELL_LIST, both halves (the
-// bounds of the test above), and the side is those shells only: a set of the held half alone
-// leaves the thrown half out of the contact, and it passes through (the bounds of the test below).
+// bounds of the test above).
 TEST(SingleSurfaceContact, FoldingShellStripAsAShellSet) {
   const FoldingStripRun folded =
       run_folding_strip(strip_shell_set(0, strip_nx - 1) + strip_single_surface(card({"9", "", "1"})));
   EXPECT_EQ(folded.side_type, 1);
   EXPECT_GT(folded.closest, 0.5 * strip_thickness);
   EXPECT_LT(folded.energy_error, 0.02);
+}
+
+// The side is the set's shells only: a set of the held half alone leaves the thrown half out of
+// the contact, and it passes through (the bounds of the test below). A test of its own, so that
+// ctest -j2 runs it beside the one above.
+TEST(SingleSurfaceContact, FoldingShellStripWithAShellSetOfTheHeldHalfPassesThrough) {
   const FoldingStripRun held_only =
       run_folding_strip(strip_shell_set(0, strip_nx / 2 - 1) + strip_single_surface(card({"9", "", "1"})));
   EXPECT_LT(held_only.closest, 0.25 * strip_thickness);
