@@ -1,6 +1,7 @@
-// Cross sections (*DATABASE_CROSS_SECTION_PLANE and _SET) and the solid element sets they name
-// (*SET_SOLID). What a section measures is defined in core/src/sensors/cross_sections.hpp; the
-// sets a card names are resolved when the run starts, since they may stand anywhere in the deck.
+// Cross sections (*DATABASE_CROSS_SECTION_PLANE and _SET); the solid element sets they name
+// (*SET_SOLID) are read in element_set_cards.cpp. What a section measures is defined in
+// core/src/sensors/cross_sections.hpp; the sets a card names are resolved when the run starts, since they may
+// stand anywhere in the deck.
 #include "card_readers.hpp"
 
 #include <algorithm>
@@ -113,38 +114,11 @@ void read_cross_section_set(const KeywordBlock& block, const KeywordName& name, 
   model.cross_sections.push_back(section);
 }
 
-/// *SET_SOLID: SID card, then 8 element ids (I10) per line.
-void read_set_solid(const KeywordBlock& block, const KeywordName& name, Model& model) {
-  SolidSet set;
-  const size_t start = first_card(block, name, &set.title);
-  require_lines(block, start + 1, "a card SID SOLVER");
-  FieldReader head(block.lines[start], block);
-  set.id = head.next_id(10, IdFamily::set, "SID");
-  set.location = head.last_location();
-  if (set.id <= 0) throw InputError(set.location, "*SET_SOLID: SID must be positive");
-  for (size_t k = start + 1; k < block.lines.size(); ++k) {
-    if (is_blank(block.lines[k])) continue;
-    FieldReader fields(block.lines[k], block);
-    for (int item = 0; item < 8; ++item) {
-      const int64_t id = fields.next_integer(10, 0, "K");
-      if (id < 0)
-        throw InputError(fields.last_location(), "*SET_SOLID " + std::to_string(set.id) + ": element id " +
-                                                     std::to_string(id) + " is negative");
-      if (id > 0) set.element_ids.push_back(block.shifted(IdFamily::element, id));
-    }
-  }
-  if (model.solid_sets.count(set.id))
-    throw InputError(set.location, "solid set " + std::to_string(set.id) + " is defined twice (first at " +
-                                       model.solid_sets.at(set.id).location.to_string() + ")");
-  model.solid_sets[set.id] = set;
-}
-
 }  // namespace
 
 void add_cross_section_cards(HandlerTable& table) {
   table["DATABASE_CROSS_SECTION_PLANE"] = {read_cross_section_plane, false, true};
   table["DATABASE_CROSS_SECTION_SET"] = {read_cross_section_set, false, true};
-  table["SET_SOLID"] = {read_set_solid, true, false};
 }
 
 }  // namespace talus::cards

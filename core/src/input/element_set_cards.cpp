@@ -1,5 +1,7 @@
-// *SET_SHELL and *SET_SHELL_LIST (and _TITLE): shell element sets, the sides of contact cards with
-// SSTYP/MSTYP 1 (Keyword User's Manual, volume I, *SET_SHELL):
+// Element sets, one reader for both (Keyword User's Manual, volume I, *SET_SHELL, *SET_SOLID):
+// *SET_SOLID (and _TITLE): solid element ids, the cuts of *DATABASE_CROSS_SECTION_SET and the
+// element sensors' sets. *SET_SHELL and *SET_SHELL_LIST (and _TITLE): shell element sets, the
+// sides of contact cards with SSTYP/MSTYP 1:
 //   card 1  SID DA1 DA2 DA3 DA4 SOLVER   only SID is used (the attributes name no Talus property)
 //   then    K1 ... K8                    eight shell element ids (I10) per line, blank or 0 skipped,
 //                                        negative refused; SID must be positive
@@ -8,13 +10,19 @@
 // core/src/contact/contact_surfaces.cpp), since the elements may come later in the deck.
 #include "card_readers.hpp"
 
+#include <map>
+#include <string>
+
 namespace talus::cards {
 namespace {
 
-void read_set_shell(const KeywordBlock& block, const KeywordName& name, Model& model) {
+/// An element set: card 1 (`first_card_fields`, "a card SID ...", for the message when it is missing), then 8
+/// element ids (I10) per line, into `sets` (`family`: "shell", "solid", for the messages).
+void read_element_set(const KeywordBlock& block, const KeywordName& name, std::map<int64_t, ElementSet>& sets,
+                      const char* family, const char* first_card_fields) {
   ElementSet set;
   const size_t start = first_card(block, name, &set.title);
-  require_lines(block, start + 1, "a card SID DA1 DA2 DA3 DA4 SOLVER");
+  require_lines(block, start + 1, first_card_fields);
   FieldReader head(block.lines[start], block);
   set.id = head.next_id(10, IdFamily::set, "SID");
   set.location = head.last_location();
@@ -30,17 +38,26 @@ void read_set_shell(const KeywordBlock& block, const KeywordName& name, Model& m
       if (id > 0) set.element_ids.push_back(block.shifted(IdFamily::element, id));
     }
   }
-  if (model.shell_sets.count(set.id))
-    throw InputError(set.location, "shell set " + std::to_string(set.id) + " is defined twice (first at " +
-                                       model.shell_sets.at(set.id).location.to_string() + ")");
-  model.shell_sets[set.id] = set;
+  const auto earlier = sets.find(set.id);
+  if (earlier != sets.end())
+    throw InputError(set.location, std::string(family) + " set " + std::to_string(set.id) +
+                                       " is defined twice (first at " + earlier->second.location.to_string() +
+                                       ")");
+  sets[set.id] = set;
 }
 
 }  // namespace
 
 void add_element_set_cards(HandlerTable& table) {
-  table["SET_SHELL"] = {read_set_shell, true, false};
-  table["SET_SHELL_LIST"] = {read_set_shell, true, false};
+  const auto shell = [](const KeywordBlock& block, const KeywordName& name, Model& model) {
+    read_element_set(block, name, model.shell_sets, "shell", "a card SID DA1 DA2 DA3 DA4 SOLVER");
+  };
+  table["SET_SHELL"] = {shell, true, false};
+  table["SET_SHELL_LIST"] = {shell, true, false};
+  table["SET_SOLID"] = {[](const KeywordBlock& block, const KeywordName& name, Model& model) {
+                          read_element_set(block, name, model.solid_sets, "solid", "a card SID SOLVER");
+                        },
+                        true, false};
 }
 
 }  // namespace talus::cards
