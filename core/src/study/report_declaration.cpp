@@ -1,6 +1,6 @@
 #include "report_declaration_parser.hpp"
+#include "yaml_file.hpp"
 
-#include <talus/nearest_name.hpp>
 #include <talus/sdk/cfc_filter.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -13,7 +13,7 @@ namespace {
 
 class DeclarationParser {
  public:
-  explicit DeclarationParser(std::filesystem::path file) : file_(std::move(file)) {}
+  explicit DeclarationParser(std::filesystem::path file) : file_(file), yaml_(std::move(file)) {}
 
   /// `root` is the mapping of the declaration's keys (title, plots, notes).
   ReportDeclaration parse(const YAML::Node& root) {
@@ -31,27 +31,12 @@ class DeclarationParser {
   }
 
  private:
-  SourceLocation location(const YAML::Node& node) const {
-    SourceLocation where{file_.string(), 0, 0};
-    if (node.IsDefined() && !node.Mark().is_null()) {
-      where.line = node.Mark().line + 1;
-      where.column = node.Mark().column + 1;
-    }
-    return where;
-  }
-
-  void expect_map(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsMap()) throw InputError(location(node), key + ": expected a mapping");
-  }
-
+  // Locations, mappings and keys as every YAML file of the project checks them (yaml_file.hpp).
+  SourceLocation location(const YAML::Node& node) const { return yaml_.location(node); }
+  void expect_map(const YAML::Node& node, const std::string& key) const { yaml_.expect_map(node, key); }
   void check_keys(const YAML::Node& map, const std::vector<std::string>& valid,
                   const std::string& parent) const {
-    for (const auto& entry : map) {
-      const std::string key = entry.first.Scalar();
-      if (std::find(valid.begin(), valid.end(), key) == valid.end())
-        throw InputError(location(entry.first),
-                         "unknown key '" + parent + "/" + key + "'" + suggestion_for(key, valid));
-    }
+    yaml_.check_keys(map, valid, parent);
   }
 
   std::string scalar(const YAML::Node& node, const std::string& key) const {
@@ -131,6 +116,7 @@ class DeclarationParser {
   }
 
   std::filesystem::path file_;
+  YamlFile yaml_;
 };
 
 }  // namespace
