@@ -199,6 +199,26 @@ TEST(TiedContact, FleshTiedOntoRigidBoneMovesTheBoneWithForceAndTorque) {
   EXPECT_LT(state.angular_velocity[1], 0.0);
 }
 
+/// Runs the deck of a flesh tied onto a held master, its joint at z = `joint_height`: the largest
+/// |z| motion of the flesh's joint nodes and of the others, from the end of the first step (which
+/// moves them at their initial velocity before the tie joins them) to the end.
+std::pair<double, double> joint_and_flesh_motion(PreparedRun& run, const BoneAndFlesh& model,
+                                                 double joint_height) {
+  run.solver->step();
+  const std::vector<double> after_first_step = run.solver->positions()[2];
+  run.solver->run();
+  double joint = 0.0, top = 0.0;
+  for (int64_t id : model.flesh.nodes_where([](int, int, int) { return true; })) {
+    const auto k = static_cast<size_t>(run.model->nodes.index_of_id.at(id));
+    const double moved = run.solver->positions()[2][k] - after_first_step[k];
+    if (run.model->nodes.reference[2][k] < joint_height + 1e-9)
+      joint = std::max(joint, std::fabs(moved));
+    else
+      top = std::max(top, std::fabs(moved));
+  }
+  return {joint, top};
+}
+
 TEST(TiedContact, FleshTiedOntoHeldMasterKeepsItsJointShut) {
   // The bone elastic and held by *BOUNDARY_SPC on all its nodes: the tie gives the held master
   // nodes no motion, so the flesh's joint nodes stay where the first step left them (that step
@@ -210,18 +230,7 @@ TEST(TiedContact, FleshTiedOntoHeldMasterKeepsItsJointShut) {
                            node_set_cards(1, model.bone.nodes_where([](int, int, int) { return true; })) +
                            "*BOUNDARY_SPC_SET\n" + card({"1", "0", "1", "1", "1"}) + tie_card(1, "2", "1"),
                        0.2));
-  run.solver->step();
-  const std::vector<double> after_first_step = run.solver->positions()[2];
-  run.solver->run();
-  double joint = 0.0, top = 0.0;
-  for (int64_t id : model.flesh.nodes_where([](int, int, int) { return true; })) {
-    const auto k = static_cast<size_t>(run.model->nodes.index_of_id.at(id));
-    const double moved = run.solver->positions()[2][k] - after_first_step[k];
-    if (run.model->nodes.reference[2][k] < 10.0 + 1e-9)
-      joint = std::max(joint, std::fabs(moved));
-    else
-      top = std::max(top, std::fabs(moved));
-  }
+  const auto [joint, top] = joint_and_flesh_motion(run, model, 10.0);
   std::printf("flesh on a held master: joint nodes moved %.3g mm, the flesh above up to %.3g mm\n", joint,
               top);
   EXPECT_LT(joint, 1e-12);
@@ -263,18 +272,7 @@ TEST(TiedContact, SolidFaceRestingOnAShellIsTiedAtTheShellsOffset) {
       card({"2"}) + card({"0", "0", "0.5"}) + node_set_cards(1, plate_nodes) + "*BOUNDARY_SPC_SET\n" +
       card({"1", "0", "1", "1", "1", "1", "1", "1"}) + tie_card(1, "2", "1");
   auto run = prepare_run(deck(body, 0.2));
-  run.solver->step();
-  const std::vector<double> after_first_step = run.solver->positions()[2];
-  run.solver->run();
-  double joint = 0.0, top = 0.0;
-  for (int64_t id : model.flesh.nodes_where([](int, int, int) { return true; })) {
-    const auto k = static_cast<size_t>(run.model->nodes.index_of_id.at(id));
-    const double moved = run.solver->positions()[2][k] - after_first_step[k];
-    if (run.model->nodes.reference[2][k] < 1.0 + 1e-9)
-      joint = std::max(joint, std::fabs(moved));
-    else
-      top = std::max(top, std::fabs(moved));
-  }
+  const auto [joint, top] = joint_and_flesh_motion(run, model, 1.0);
   std::printf("flesh on a held shell plate: joint nodes moved %.3g mm, the flesh above up to %.3g mm\n",
               joint, top);
   EXPECT_LT(joint, 1e-12);
