@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(Talus VERSION 0.1.0 LANGUAGES C CXX)
 
 # Talus: an explicit finite element framework for human body impact biomechanics.
-# Layout and design: ../shared/design/ARCHITECTURE.md; this file wires the folders together.
+# Layout and design: docs/architecture.md; this file wires the folders together.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -48,6 +48,7 @@ if(TALUS_BUILD_TESTS)
 endif()
 add_subdirectory(plugins)
 add_subdirectory(tools)
+add_subdirectory(models/reference_data)
 add_subdirectory(models/knee)
 if(TALUS_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

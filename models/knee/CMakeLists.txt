@@ -1,12 +1,12 @@
-# The knee four-point valgus bending case (issue 8): a deck generator and its post-processing.
-set(TALUS_SHARED_DATA_DIRECTORY "${PROJECT_SOURCE_DIR}/../shared/data"
-    CACHE PATH "the shared reference data (PMHS corridors, ligament curves)")
+# The knee four-point valgus bending case: a deck generator and its post-processing.
+# The ligament curves and segment lengths come from data/ (models/reference_data).
 add_executable(talus_knee_deck knee_deck.cpp knee_ligaments.cpp knee_landmarks.cpp)
-target_compile_definitions(talus_knee_deck PRIVATE TALUS_SHARED_DATA_DIRECTORY="${TALUS_SHARED_DATA_DIRECTORY}")
+target_link_libraries(talus_knee_deck PRIVATE talus_reference_data)
 set_target_properties(talus_knee_deck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_executable(talus_knee_summary knee_summary.cpp)
 target_link_libraries(talus_knee_summary PRIVATE talus_sdk nlohmann_json::nlohmann_json)
 set_target_properties(talus_knee_summary PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS talus_knee_deck talus_knee_summary RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # What scripts/setup-and-run builds: the solver, the knee tools and the plugins the deck uses.
 add_custom_target(talus_knee_case)
 add_dependencies(talus_knee_case talus talus_knee_deck talus_knee_summary talus_element_hex8 talus_element_discrete

@@ -1,4 +1,4 @@
-// Dimensions and properties of the knee four-point valgus bending case (issue 8), in one place,
+// Dimensions and properties of the knee four-point valgus bending case, in one place,
 // each with its source or marked ASSUMPTION. The README of this folder repeats them in a table.
 //
 // Frame (a right knee, the joint line at x = 0): x along the leg towards the foot (femur at
@@ -37,10 +37,10 @@ struct KneeParameters {
   double femur_shaft_diameter = 28.0;
   double tibia_shaft_diameter = 25.0;
   // Bone length kept on each side of the joint line (the PMHS specimens were cut and potted):
-  // ASSUMPTION 200 mm, of which the cups take 76 mm (issue 8 / DOMAIN.md setup 1).
+  // ASSUMPTION 200 mm, of which the cups take 76 mm (docs/domain.md, knee four-point bending).
   double bone_length = 200.0;
   double cup_depth = 76.0;
-  // Bone density 2.0e-6 kg/mm^3 (DOMAIN.md); rigid bone modulus for the contact stiffness and
+  // Bone density 2.0e-6 kg/mm^3 (docs/domain.md); rigid bone modulus for the contact stiffness and
   // the rigid elements' time step: cortical bone ~17 GPa (Reilly & Burstein 1975).
   double bone_density = 2.0e-6;
   double bone_modulus = 17.0;
@@ -49,7 +49,7 @@ struct KneeParameters {
   // Pivot distance from the joint line, the same on both sides so that the prescribed rotations
   // of the two beams are kinematically compatible (the knee centre moves sideways on both).
   double pivot_distance = 400.0;
-  // Knee angle rate: about 1 deg/ms (DOMAIN.md setup 1); each beam turns at half of it.
+  // Knee angle rate: about 1 deg/ms (docs/domain.md, knee four-point bending); each beam turns at half of it.
   double knee_angle_rate = 1.0;  // deg/ms
   double ramp_time = 10.0;       // ms, smooth (cosine) start of the beam rotation
   double end_time = 34.0;        // ms
@@ -63,7 +63,7 @@ struct KneeParameters {
 
   // --- Ligament failure strains (from the slack length) ---
   // MCL: 17 % (Quapp & Weiss 1998, J Biomech Eng 120:757; ligament_rupture's default).
-  // LCL, ACL, PCL: ASSUMPTION 25 %, inside the 15-35 % pedestrian models use (CRITERIA.md);
+  // LCL, ACL, PCL: ASSUMPTION 25 %, inside the 15-35 % pedestrian models use (docs/domain.md);
   // not tuned: in valgus the LCL slackens and the cruciates stretch less than the MCL.
   double mcl_failure_strain = 0.17;
   double lcl_failure_strain = 0.25;
@@ -74,7 +74,7 @@ struct KneeParameters {
   int mesh = 1;
 
   // --- The subject whose knee this is (for the valgus angle's landmarks, knee_landmarks.hpp) ---
-  // Stature of the M50 pedestrian model: 174.9 cm (DOMAIN.md, model table). De Leva's thigh and
+  // Stature of the M50 pedestrian model: 174.9 cm (docs/domain.md, model table). De Leva's thigh and
   // shank lengths (1996, for a 1741 mm male) are scaled by stature / 1741.
   double stature = 1749.0;  // mm
 };

@@ -21,8 +21,7 @@ double male_segment_length(const std::string& path, const std::string& segment) 
   std::ifstream in(path);
   if (!in)
     throw std::runtime_error("cannot read the de Leva segment lengths " + path +
-                             " (give the file with --anthropometry, or configure with "
-                             "-DTALUS_SHARED_DATA_DIRECTORY=<the shared data folder>)");
+                             " (give the file with --anthropometry)");
   std::string line;
   int line_number = 0;
   int length_column = -1;

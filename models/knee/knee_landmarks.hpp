@@ -1,4 +1,4 @@
-// The landmarks of the knee valgus angle (DOMAIN.md, CRITERIA.md: in the coronal plane, the
+// The landmarks of the knee valgus angle (docs/domain.md: in the coronal plane, the
 // femur axis mid-femur -> F and the tibia axis F -> mid-tibia, F the femoral epicondyle
 // midpoint). The definition is written for a whole-body model's leg, so mid-femur and mid-tibia
 // are the anatomical midpoints of the subject's thigh and shank, half the segment lengths from
@@ -21,8 +21,8 @@ struct AngleLandmarks {
   double mid_tibia = 0.0;     ///< x of mid-tibia (on the tibia rigid body)
 };
 
-/// The landmarks from de Leva's segment lengths (`deleva_csv`, the shared data file
-/// anthropometry/deleva1996_segment_parameters.csv) scaled to `parameters.stature`. Throws
+/// The landmarks from de Leva's segment lengths (`deleva_csv`, the reference data file
+/// data/anthropometry/deleva1996_segment_parameters.csv) scaled to `parameters.stature`. Throws
 /// std::runtime_error naming the file (and line) when it cannot be read or lacks a row.
 AngleLandmarks angle_landmarks(const KneeParameters& parameters, const std::string& deleva_csv);
 

@@ -1,4 +1,4 @@
-// Fast check of the knee four-point bending rig (issue 8): a short run of the generated deck
+// Fast check of the knee four-point bending rig: a short run of the generated deck
 // (14 ms, before any ligament ruptures) shows that the rig turns the knee at the prescribed rate,
 // that the load cell reads a valgus moment of the right sign, that energy balances, and that
 // two runs are identical bit for bit.
@@ -40,11 +40,11 @@ TEST(KneeRig, TurnsTheKneeAtThePrescribedRateWithAValgusMomentAndBalancedEnergy)
   const double rate = (at_time(bone_axes, "angle", 14.0) - at_time(bone_axes, "angle", 11.0)) / 3.0;
   EXPECT_NEAR(rate, 1.0, 0.06) << "bone-axes angle rate in deg/ms";
 
-  // The valgus angle of DOMAIN.md (mid-femur, F point 26 mm above the joint line, mid-tibia)
+  // The valgus angle of docs/domain.md (mid-femur, F point 26 mm above the joint line, mid-tibia)
   // grows more slowly: the line F -> mid-tibia turns by about d / (d + 26) of the tibia's
   // rotation relative to the femur, d the distance of mid-tibia below the joint line. Mid-tibia
   // is half the M50 shank below F: de Leva (1996) shank 434.0 mm for 1741 mm, scaled to the
-  // 1749 mm M50 (DOMAIN.md), so d + 26 = 218.0 mm and the rate 0.881 deg/ms (measured 0.870);
+  // 1749 mm M50 (docs/domain.md), so d + 26 = 218.0 mm and the rate 0.881 deg/ms (measured 0.870);
   // 0.08 deg/ms (9 %) covers the slide and pivot effects above.
   const double f_to_mid_tibia = 0.5 * 434.0 * 1749.0 / 1741.0;
   const auto valgus = read_csv(folder / "run/histories/angle_1.csv");
@@ -64,7 +64,7 @@ TEST(KneeRig, TurnsTheKneeAtThePrescribedRateWithAValgusMomentAndBalancedEnergy)
   EXPECT_GT(mean, 10.0) << "mean valgus moment 13-14 ms, N*m";
   EXPECT_LT(mean, 134.0) << "mean valgus moment 13-14 ms, N*m";
 
-  // Energy balance under 5 % throughout (issue 8).
+  // Energy balance under 5 % throughout.
   const auto energy = read_csv(folder / "run/histories/energy.csv");
   for (size_t i = 0; i < energy.rows(); ++i)
     ASSERT_LT(std::fabs(energy["balance_error"][i]), 0.05) << "t = " << energy["t"][i];

@@ -1,7 +1,7 @@
 // talus_knee_summary on small synthetic run folders (no solver run): what it computes from a
 // well-formed histories/ folder, and that a missing file, an empty or truncated history table, a
 // non-numeric field or a bad option value is a clear error naming the file (and line), with a
-// non-zero exit and no exception escaping (issue 8, the report's robustness).
+// non-zero exit and no exception escaping (the report's robustness).
 #include "knee_case.hpp"
 
 #include <gtest/gtest.h>

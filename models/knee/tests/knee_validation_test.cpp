@@ -1,4 +1,4 @@
-// Regression of the knee four-point valgus bending case (issue 8; label validation, not fast):
+// Regression of the knee four-point valgus bending case (label validation, not fast):
 // generates the default case, runs its study (law A and law B), summarises each run with
 // talus_knee_summary and checks against the committed reference
 // (models/knee/reference/knee_reference.json, written from a reviewed run of this model):
@@ -8,7 +8,7 @@
 //   0.3 deg is 0.3 ms of loading, six history samples, and covers round-off across compilers;
 // - the peak CFC 180 moment and the moment at MCL rupture within 5 %: the moment carries the
 //   rig's ringing (a 700 Hz mode of the tibia on the load cell, cut to a few % by CFC 180);
-// - the largest energy balance error under 5 % (issue 8).
+// - the largest energy balance error under 5 %.
 // A PMHS moment-angle corridor does not exist here; the README compares with the PMHS ranges.
 #include "knee_case.hpp"
 

@@ -4,7 +4,7 @@
 //   M_b(t) = sqrt of the sum of squares of the moment components other than the bone's axis
 //   (axial_component), i.e. the resultant bending moment of a cross section whose normal is that axis.
 // Failure moments in lateral bending, PMHS (Kerrigan et al. 2003, "Kinematic corridors and bending
-// tolerance of the lower extremity"; CRITERIA.md): knee 134 +- 7 N m, tibia 291 +- 69 N m, femur
+// tolerance of the lower extremity"; docs/domain.md): knee 134 +- 7 N m, tibia 291 +- 69 N m, femur
 // 382 +- 103 N m (mean +- sd). The kind reports the peak in N m (the role's unit: the core converts,
 // e.g. kN*mm, which is exactly N*m), its ratio to the failure moment, and the fracture risk as the
 // normal distribution of the failure moment, P = Phi((M - mean) / sd).

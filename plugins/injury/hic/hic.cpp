@@ -2,11 +2,11 @@
 //
 //   HIC = max over t1 < t2, t2 - t1 <= D, of (t2 - t1) [ (1 / (t2 - t1)) integral_t1^t2 a_R dt ]^2.5
 // with a_R the resultant head centre-of-gravity acceleration in g and time in seconds, D = 15 ms
-// (HIC15) or 36 ms (HIC36) (NHTSA, FMVSS 208; Versace 1971; CRITERIA.md). HIC is not monotone in
+// (HIC15) or 36 ms (HIC36) (NHTSA, FMVSS 208; Versace 1971; docs/domain.md). HIC is not monotone in
 // the window's length, so every pair of grid points not further apart than D is tried, with the
 // integral from a cumulative trapezoidal sum: O(N D / dt).
 //
-// Risks (CRITERIA.md), both families for both windows, each risk named by its family:
+// Risks (docs/domain.md), both families for both windows, each risk named by its family:
 //   lognormal  P(AIS >= n) = Phi((ln HIC - mu) / sigma): AIS2+ (6.96352, 0.84664),
 //              AIS3+ (7.45231, 0.73998), AIS4+ (7.65605, 0.60580);
 //   logistic   Prasad and Mertz (1985), P = 1 / (1 + exp(a + 200 / HIC - b HIC)): AIS1+ (1.54,

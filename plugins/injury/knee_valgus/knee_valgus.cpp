@@ -1,10 +1,10 @@
 // Knee valgus (lateral bending) angle and knee shear displacement against the EEVC WG17 legform
 // limits (EEVC Working Group 17 report, 1998, rev. 2002: bending angle 15 deg, shear displacement
-// 6 mm; CRITERIA.md).
+// 6 mm; docs/domain.md).
 //
 // The angle comes either from an angle channel, or from three landmark positions: in the coronal
 // plane, the angle between the femur axis u = F - M (mid-femur M to the femoral epicondyle midpoint
-// F) and the tibia axis v = T - F (F to mid-tibia T), 0 when the leg is straight (CRITERIA.md):
+// F) and the tibia axis v = T - F (F to mid-tibia T), 0 when the leg is straight (docs/domain.md):
 //   theta = atan2(|u' x v'|, u' . v'),  u', v' the projections on the plane normal to the axis
 //   given by coronal_normal (0: x, the pedestrian's forward axis in the model's frame).
 // atan2 gives radians; the result is stated in degrees, the unit of the EEVC limit, by the one

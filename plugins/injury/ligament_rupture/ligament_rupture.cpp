@@ -4,7 +4,7 @@
 //   rupture:  the first time strain reaches failure_strain, linearly interpolated between the
 //             two samples that bracket it; the angle channel (e.g. the knee valgus angle) is
 //             interpolated at that time.
-// Failure strains (CRITERIA.md): MCL quasi-static failure strain about 17 % (Quapp and Weiss 1998,
+// Failure strains (docs/domain.md): MCL quasi-static failure strain about 17 % (Quapp and Weiss 1998,
 // J Biomech Eng 120:757), the default; pedestrian models use 15-35 %. In isolated tests the MCL
 // ruptures near 12.7 deg of valgus, which the angle at rupture can be compared with.
 #include <talus/sdk/injury.hpp>

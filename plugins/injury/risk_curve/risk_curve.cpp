@@ -1,5 +1,5 @@
 // A generic injury risk curve: a published curve entered by its coefficients, evaluated at the peak
-// of a channel. Families (CRITERIA.md; e.g. Kent and Funk 2004 for the forms):
+// of a channel. Families (docs/domain.md; e.g. Kent and Funk 2004 for the forms):
 //   family 0, logistic   P = 1 / (1 + exp(-(c0 + c1 x)))
 //   family 1, Weibull    P = 1 - exp(-(x / c0)^c1)        (c0 scale, c1 shape; 0 for x <= 0)
 //   family 2, lognormal  P = Phi((ln x - c0) / c1)        (c0 mean and c1 standard deviation of ln x)

@@ -142,7 +142,7 @@ TEST(ContactControls, SstOfANodeSetSlaveIsForItsShellNodesOnly) {
   EXPECT_NEAR(sunk, expected_penetration(0.1), 0.02 * expected_penetration(0.1));
 }
 
-// Shell segment stiffness (CRITERIA.md): k = SLSFAC SFM K A / (max diagonal). The block rests,
+// Shell segment stiffness (docs/domain.md): k = SLSFAC SFM K A / (max diagonal). The block rests,
 // from t = 0 touching, on a fixed plate of 4 x 4 shells (5 mm, t = 2 mm, the block's material)
 // whose contact surface is t/2 = 1 mm above its mid-surface z = 0; the slave side is the node
 // set of the block's bottom nodes (SSTYP 4), which carries no stiffness of its own, so each of

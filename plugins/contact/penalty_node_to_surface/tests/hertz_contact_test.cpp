@@ -233,9 +233,9 @@ TEST(HertzContact, SphereOnElasticBlockPeakForceAndDuration) {
 }
 
 // The finer mesh of the elastic-block case (N = 24, 16 block cells, ~9 s in Release): label
-// validation (the CMakeLists runs it with TALUS_VALIDATION=1; skipped in the fast set).
+// validation (its name ends in Validation, so the fast set does not register it; the
+// CMakeLists registers it under that label).
 TEST(HertzContact, SphereOnElasticBlockFineMeshValidation) {
-  if (std::getenv("TALUS_VALIDATION") == nullptr) GTEST_SKIP() << "validation case: set TALUS_VALIDATION=1";
   HertzCase c;
   c.elastic_block = true;
   c.penalty_scale = 10.0;

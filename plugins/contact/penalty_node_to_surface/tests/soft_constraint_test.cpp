@@ -5,7 +5,7 @@
 // onto a 4 mm steel plate (E = 210 GPa, 5 mm x 5 mm x 4 mm elements, fixed underneath). The
 // steel's elements set the step: dt ~ 0.9 x 4 mm / 6000 mm/ms ~ 6e-4 ms.
 //
-// The three penalties (CRITERIA.md, "Contact"; LS-DYNA Theory Manual, "Contact-impact"):
+// The three penalties (docs/domain.md, "Contact"; LS-DYNA Theory Manual, "Contact-impact"):
 // - the standard penalty on the steel segment, k = 0.1 K_steel A^2 / V ~ 110 kN/mm (the one-way
 //   node-to-surface contact of a node set, whose nodes have no stiffness of their own): a foam
 //   node of m ~ 3e-6 kg on it has the contact step 2 sqrt(m / k) ~ 3e-4 ms, half the element

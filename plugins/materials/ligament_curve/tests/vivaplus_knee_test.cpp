@@ -1,12 +1,13 @@
 // The VIVA+ open human body model's knee ligament force-elongation curves
-// (shared/data/tissue/vivaplus_knee_ligament_force_elongation.csv, read here from the shared
-// data folder) reproduced by *MAT_LIGAMENT_CURVE on discrete ligaments pulled slowly in a deck:
+// (data/tissue/vivaplus_knee_ligament_force_elongation.csv, the repository's reference data)
+// reproduced by *MAT_LIGAMENT_CURVE on discrete ligaments pulled slowly in a deck:
 // each ligament as VIVA+ models it, n_beams_in_model parallel springs whose curve is the file's
 // raw curve under the file's SFA / SFO (as *DEFINE_CURVE scales it), with the model pre-strain
 // of the file's header as PRESTR (VIVA+ shifts its curves by that pretension length, OFFA).
 // The whole ligament's force (sum of its springs) must follow n_beams * SFO * raw(e / SFA) with
-// e the ligament's elongation from its slack length, within the 2 %.
+// e the ligament's elongation from its slack length, within 2 %.
 #include "discrete_deck.hpp"
+#include "reference_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,7 +71,7 @@ struct VivaFile {
 
 VivaFile read_viva_file() {
   const std::string path =
-      std::string(TALUS_SHARED_DATA_DIRECTORY) + "/tissue/vivaplus_knee_ligament_force_elongation.csv";
+      talus::reference_data::file("tissue/vivaplus_knee_ligament_force_elongation.csv").string();
   std::ifstream stream(path);
   if (!stream) throw std::runtime_error("cannot read " + path);
   VivaFile file;
