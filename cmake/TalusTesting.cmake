@@ -45,5 +45,8 @@ function(talus_add_test name)
   if(NOT TEST_LABELS)
     set(TEST_LABELS fast)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${TEST_LABELS}" DISCOVERY_TIMEOUT 60)
+  # A case whose name ends in "Validation" is long: it is not registered here (so the fast set
+  # neither runs nor skips it) but by an add_test of its own with the label validation.
+  gtest_discover_tests(${name} PROPERTIES LABELS "${TEST_LABELS}" DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "-*Validation")
 endfunction()

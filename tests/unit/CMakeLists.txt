@@ -30,3 +30,5 @@ target_compile_definitions(test_rate_command PRIVATE TALUS_EXECUTABLE="$<TARGET_
 add_dependencies(test_rate_command talus)
 talus_add_test(test_injury_spec SOURCES injury_spec_test.cpp)
 add_dependencies(test_injury_spec talus_material_elastic talus_element_hex8 talus_injury_hic talus_injury_ligament_rupture)
+talus_add_test(test_standalone_repository SOURCES standalone_repository_test.cpp)
+target_compile_definitions(test_standalone_repository PRIVATE TALUS_SOURCE_DIRECTORY="${PROJECT_SOURCE_DIR}")

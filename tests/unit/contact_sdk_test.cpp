@@ -1,6 +1,6 @@
 // The contact helpers of the SDK (sdk/include/talus/sdk/contact.hpp) against hand-computed
 // values: projection onto triangles and quadrilaterals, the LS-DYNA penalty stiffness and the
-// friction law of ../shared/design/CRITERIA.md.
+// friction law of docs/domain.md.
 #include <talus/sdk/contact.hpp>
 
 #include <gtest/gtest.h>

@@ -23,7 +23,7 @@ double evaluate(const std::string& text) {
 }
 
 TEST(Expression, ArithmeticPrecedenceAndFunctions) {
-  EXPECT_DOUBLE_EQ(evaluate("0.4182+SEX*0.0703"), 0.4885);  // the form of KEYWORDS.md's example
+  EXPECT_DOUBLE_EQ(evaluate("0.4182+SEX*0.0703"), 0.4885);  // the form of docs/keywords.md's example
   EXPECT_DOUBLE_EQ(evaluate("2+3*4"), 14.0);
   EXPECT_DOUBLE_EQ(evaluate("(2+3)*4"), 20.0);
   EXPECT_DOUBLE_EQ(evaluate("2**3**2"), 512.0) << "** is right-associative";
@@ -208,7 +208,7 @@ TEST_F(DeckParameters, ARedefinedParameterIsSeenInReadingOrder) {
 }
 
 TEST_F(DeckParameters, FreeFormatParameters) {
-  // KEYWORDS.md: "rtbumper,2.9785,rtrailb,..." — type letter and name in one item.
+  // docs/keywords.md: "rtbumper,2.9785,rtrailb,..." — type letter and name in one item.
   write_text(folder / "main.k", "*KEYWORD\n*PARAMETER\nrtbumper,2.9785,itimes,3\n*END\n");
   const talus::Deck deck = talus::read_deck_file(folder / "main.k");
   const talus::DeckParameter* bumper = deck.global_parameters().find("tbumper");

@@ -1,4 +1,4 @@
-// Requirement (decks issue, item 2, and the quirks of KEYWORDS.md): unsupported keywords that
+// Requirement (decks issue, item 2, and the quirks of docs/keywords.md): unsupported keywords that
 // change the physics stop the build with the list of all of them unless allowed; output requests
 // warn once; a skipped material or section leaves out a part without solids and refuses one with
 // solids; the SOLVER field glued to blank fields ("0.0MECH") of set cards is read past.
@@ -93,7 +93,7 @@ TEST_F(DeckUnsupported, SkippedMaterialLeavesOutAnEmptyPartButRefusesOneWithSoli
 }
 
 TEST_F(DeckUnsupported, SolverFieldGluedToBlankFieldsIsReadPast) {
-  // KEYWORDS.md quirk 6: "0.0MECH" — SOLVER written right after the blank DA4 field.
+  // a quirk of real decks (docs/keywords.md): "0.0MECH" — SOLVER written right after the blank DA4 field.
   const talus::Model model = build(
       base_deck(
           "*SET_NODE_LIST\n         7       0.0       0.0       0.0       0.0MECH\n         1         2\n"),

@@ -52,7 +52,7 @@ TEST(KeywordReader, SplitsKeywordsCommentsAndCase) {
 }
 
 TEST(KeywordReader, FormatSuffixes) {
-  // KEYWORDS.md: '%' I10, '+' long, '-' small, after the name or glued to it.
+  // docs/keywords.md: '%' I10, '+' long, '-' small, after the name or glued to it.
   const auto deck =
       parse_deck_text("*NODE -\n*PART+\n*NODE %\n*ELEMENT_SOLID (ten nodes format)\n", "deck.k");
   ASSERT_EQ(deck.blocks.size(), 4u);
@@ -79,7 +79,7 @@ TEST(KeywordReader, BlankLinesInsideAKeywordAreCardsOfDefaults) {
 }
 
 TEST(KeywordReader, FixedFieldsMayTouch) {
-  // KEYWORDS.md: "         17.83000E-6" is MID 1 and RO 7.83e-6 in two 10-wide fields.
+  // docs/keywords.md: "         17.83000E-6" is MID 1 and RO 7.83e-6 in two 10-wide fields.
   const OneLine one("         17.83000E-6  0.01.000000E8", "deck.k", 3, "MAT_ELASTIC");
   FieldReader fields(one.line, one.block);
   EXPECT_EQ(fields.next_integer(10, 0, "MID"), 1);

@@ -4,7 +4,7 @@
 // comma free format, *INCLUDE (with search paths and transforms), *PARAMETER (with expressions
 // and local scopes), *TITLE, *COMMENT. It does not know the meaning of cards: the deck builder
 // and the plugins' keyword bindings give that, reading fields through a FieldReader
-// (field_reader.hpp). Rules follow ../shared/design/KEYWORDS.md.
+// (field_reader.hpp). Rules follow docs/keywords.md.
 #pragma once
 
 #include <talus/deck_parameters.hpp>

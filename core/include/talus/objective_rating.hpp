@@ -1,4 +1,4 @@
-// ISO/TS 18571:2014 objective rating of a time history against a reference (CRITERIA.md): the
+// ISO/TS 18571:2014 objective rating of a time history against a reference (docs/domain.md): the
 // corridor score Z, the phase score EP, the magnitude score EM (dynamic time warping), the slope
 // score ES, the overall rating R = 0.4 Z + 0.2 EP + 0.2 EM + 0.2 ES and its grade. A library call
 // so that calibration can rate responses without the command line.

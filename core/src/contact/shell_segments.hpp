@@ -6,7 +6,7 @@
 // automatic contacts: the shell's own thickness (the mean of its nodal thicknesses, *SECTION_SHELL T1..T4 or
 // *ELEMENT_SHELL_THICKNESS THIC1..THIC4, as the element computes with them) times SFST (SFMT on
 // the master side), or SST (MST) where given (> 0), which replaces it. The stiffness data is the
-// shell's (k = f K A / max diagonal, CRITERIA.md): K the bulk modulus of its material, A its
+// shell's (k = f K A / max diagonal, docs/domain.md): K the bulk modulus of its material, A its
 // reference area, the longer of its two diagonals; its element volume is 0.
 #pragma once
 

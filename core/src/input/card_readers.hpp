@@ -1,5 +1,5 @@
 // What the core's card readers share: the handler table and small helpers for cards. Internal to
-// the deck builder; layouts follow ../shared/design/KEYWORDS.md.
+// the deck builder; layouts follow docs/keywords.md.
 #pragma once
 
 #include <talus/keyword_reader.hpp>

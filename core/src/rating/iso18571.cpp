@@ -1,4 +1,4 @@
-// ISO/TS 18571:2014 scores, with the parameters of the standard (CRITERIA.md):
+// ISO/TS 18571:2014 scores, with the parameters of the standard (docs/domain.md):
 //   Z:  inner and outer corridor half-widths a0 max|T| and b0 max|T|, a0 = 0.05, b0 = 0.5; per point
 //       1 inside the inner, 0 outside the outer, ((d_o - |C - T|) / (d_o - d_i))^kz between, kz = 2;
 //       Z is the mean over the points (on the curves as given, not shifted).

@@ -2,7 +2,7 @@
 // *CONSTRAINED_EXTRA_NODES) and *CONSTRAINED_NODAL_RIGID_BODY node sets, each moving as one body.
 // Private to the solver.
 //
-// Each cycle, in the order of the explicit loop (ARCHITECTURE.md):
+// Each cycle, in the order of the explicit loop (docs/architecture.md):
 //   begin_step:      half kick of momentum and angular momentum with F(n), T(n); constraints and
 //                    prescribed motions at t(n+1/2); drift of centre and orientation to t(n+1);
 //                    member velocities v(n+1/2) = (x(n+1) - x(n)) / dt

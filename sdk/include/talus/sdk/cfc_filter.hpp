@@ -15,7 +15,7 @@
 // transform places the two-pole filter's own -3 dB exactly at 2.0775 CFC), within the J211
 // corridor of each class.
 //
-// End padding (docs: CRITERIA.md): before filtering, each end is extended by point reflection about
+// End padding (docs/domain.md): before filtering, each end is extended by point reflection about
 // the end value, x(-i) = 2 x(0) - x(i), and each pass starts from the steady state of its first
 // sample, so neither a constant nor a ramp is distorted by the start transient; the pads are
 // dropped after the backward pass. The pad is twenty time constants of the two-pole filter

@@ -1,6 +1,6 @@
 // C++ helpers for contact kinds (ABI 1.3, talus.contact.v1): guarded entry points, reading and
 // writing a pair's vectors in the block's SoA layout, the projection of a node onto a segment,
-// and the LS-DYNA penalty stiffness and friction formulas (../shared/design/CRITERIA.md).
+// and the LS-DYNA penalty stiffness and friction formulas (docs/domain.md).
 #pragma once
 
 #include <talus/abi.h>
@@ -121,7 +121,7 @@ inline Projection project_onto_segment(const Vector3& x, const std::array<Vector
   return result;
 }
 
-/// LS-DYNA's standard penalty stiffness of a segment (CRITERIA.md): f K A^2 / V for a solid's
+/// LS-DYNA's standard penalty stiffness of a segment (docs/domain.md): f K A^2 / V for a solid's
 /// face, f K A / (max diagonal) for a shell's, with f = SLSFAC x SFS (or SFM).
 inline double standard_penalty_stiffness(double scale, double bulk_modulus, double area, double volume,
                                          double max_diagonal) {
