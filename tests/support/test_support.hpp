@@ -6,10 +6,13 @@
 #include <talus/plugin_host.hpp>
 #include <talus/solver.hpp>
 
+#include <gtest/gtest.h>
 #include <unistd.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -246,9 +249,27 @@ struct PreparedRun {
   std::unique_ptr<Solver> solver;
 };
 
+/// The folder named by $TALUS_TEST_DECK_FOLDER gets a copy of every deck a test prepares, as
+/// <suite>.<test>.<n>.k, so that the decks the tests generate can be run with `talus run`
+/// (scripts/history-hashes records their histories' hashes to compare two builds).
+inline void keep_test_deck(const std::string& deck_text) {
+  const char* folder = std::getenv("TALUS_TEST_DECK_FOLDER");
+  if (folder == nullptr || *folder == '\0') return;
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string name = test == nullptr ? std::string("outside_a_test")
+                                           : std::string(test->test_suite_name()) + "." + test->name();
+  static std::map<std::string, int> decks_of_test;
+  std::string file_name = name + "." + std::to_string(decks_of_test[name]++) + ".k";
+  for (char& c : file_name)
+    if (c == '/') c = '_';  // parameterised test names
+  std::filesystem::create_directories(folder);
+  std::ofstream(std::filesystem::path(folder) / file_name) << deck_text;
+}
+
 /// Parses deck text (file name "test.k"), builds the model with the built-in plugins and a
 /// solver with `options`.
 inline PreparedRun prepare_run(const std::string& deck_text, RunOptions options = {}) {
+  keep_test_deck(deck_text);
   PreparedRun run;
   run.registry = builtin_registry();
   run.model =
