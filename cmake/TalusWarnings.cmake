@@ -1,5 +1,5 @@
 # Warnings for every Talus target, -Werror in CI (TALUS_WERROR), and the sanitizer build.
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>)
 if(TALUS_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -3,6 +3,7 @@ add_library(talus_core SHARED
   src/model/error.cpp
   src/model/curve.cpp
   src/model/model.cpp
+  src/model/material_properties.cpp
   src/model/dimensions.cpp
   src/input/expression.cpp
   src/input/deck_parameters.cpp

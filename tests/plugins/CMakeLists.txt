@@ -15,7 +15,7 @@ set(test_plugins
   talus_test_duplicate_kind_name:duplicate_kind_name_plugin.cpp
   talus_test_duplicate_keyword:duplicate_keyword_plugin.cpp
   talus_test_parameter_without_doc:parameter_without_doc_plugin.cpp
-  talus_test_missing_density:missing_density_plugin.cpp
+  talus_test_missing_properties:missing_properties_plugin.cpp
   talus_test_throwing_material:throwing_material_plugin.cpp
   talus_test_element_families:element_families_plugin.cpp
   talus_test_truncated_tensor_state:truncated_tensor_state_plugin.cpp)
@@ -41,3 +41,13 @@ add_dependencies(test_plugin_loading ${test_plugin_targets}
 talus_add_test(test_element_families SOURCES element_families_test.cpp)
 target_compile_definitions(test_element_families PRIVATE TALUS_TEST_PLUGIN_DIRECTORY="${test_plugin_directory}")
 add_dependencies(test_element_families talus_test_element_families talus_material_elastic talus_element_hex8)
+
+# A plugin of the previous minor ABI, 1.3: plain C against the frozen header in abi_1_3/ (not the
+# SDK), as a third party's plugin built before 1.4 is. test_plugin_loading loads and runs it.
+add_library(talus_test_abi_1_3_material MODULE abi_1_3_material_plugin.c)
+target_include_directories(talus_test_abi_1_3_material PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi_1_3)
+set_target_properties(talus_test_abi_1_3_material PROPERTIES C_STANDARD 11 C_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${test_plugin_directory})
+target_link_libraries(talus_test_abi_1_3_material PRIVATE m)
+target_link_options(talus_test_abi_1_3_material PRIVATE "LINKER:--no-undefined")
+add_dependencies(test_plugin_loading talus_test_abi_1_3_material talus_contact_penalty)

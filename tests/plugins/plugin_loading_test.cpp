@@ -147,11 +147,12 @@ INSTANTIATE_TEST_SUITE_P(
                       {"invalid descriptor", "material kind 'test_truncated_tensor_state'",
                        "state variable 'back_stress_xx' is flagged as the first of a tensor's six components",
                        "only 3 state variables are left"}},
-        RefusedPlugin{
-            "missing_density",
-            test_plugin("talus_test_missing_density"),
-            LoadStatus::invalid_descriptor,
-            {"invalid descriptor", "material kind 'test_missing_density'", "no 'density' parameter"}}),
+        // ABI 1.4: a material kind states its density and contact modulus through `properties`.
+        RefusedPlugin{"missing_properties",
+                      test_plugin("talus_test_missing_properties"),
+                      LoadStatus::invalid_descriptor,
+                      {"invalid descriptor", "material kind 'test_missing_properties'",
+                       "no properties function (required from ABI 1.4"}}),
     // (Not named `info`: INSTANTIATE_TEST_SUITE_P has a parameter of that name, -Wshadow.)
     [](const ::testing::TestParamInfo<RefusedPlugin>& parameter) { return parameter.param.case_name; });
 
@@ -235,6 +236,38 @@ TEST(PluginLoading, GoodPluginKindIsReadFromItsCardAndRuns) {
   });
   ASSERT_NE(used, summary.kinds.end());
   EXPECT_EQ(used->origin.plugin_id, "org.talus.tests.good_material");
+}
+
+// Requirement (ABI policy, docs/plugin_guide.md): a plugin built against the previous minor
+// version loads and runs. The plugin is plain C against the frozen 1.3 header (no `properties`
+// in its kind): its density is its parameter "density", as 1.3 had it, and contact on its part is
+// refused with a message that names the kind and the ABI instead of running without a penalty.
+TEST(PluginLoading, PluginBuiltAgainstThePreviousMinorVersionLoadsAndRuns) {
+  const auto registry = talus::testing::builtin_registry();
+  const LoadResult result = registry->load(test_plugin("talus_test_abi_1_3_material"));
+  ASSERT_EQ(result.status, LoadStatus::ok) << result.message;
+  const std::string material_cards = "*MAT_TEST_ABI_1_3\n" + card({"1", "1e-06", "0.01", "0.001"});
+  const talus::Model model = model_of(one_element_deck(material_cards, 1e-3), *registry);
+  const talus::MaterialDefinition& material = model.materials.at(1);
+  EXPECT_EQ(material.kind->properties, nullptr);  // the host zero-extends a 1.3 kind
+  EXPECT_EQ(material.density(), 1e-6);
+  EXPECT_EQ(material.properties().contact_bulk_modulus, 0.0);
+  talus::Solver solver(model, *registry, talus::RunOptions{});
+  const talus::RunSummary summary = solver.run();
+  EXPECT_EQ(summary.termination, "normal") << summary.reason;
+  EXPECT_GT(summary.cycles, 0);
+
+  const std::string contact_cards =
+      "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n" + card({"0"}) + card({"0"}) + card({"1", "1"});
+  std::string message;
+  try {
+    const talus::Model with_contact = model_of(one_element_deck(material_cards + contact_cards, 1e-3), *registry);
+    talus::Solver contact_solver(with_contact, *registry, talus::RunOptions{});
+  } catch (const talus::InputError& error) {
+    message = error.what();
+  }
+  EXPECT_TRUE(contains(message, "kind 'test_abi_1_3_linear') states no bulk modulus for the penalty stiffness"));
+  EXPECT_TRUE(contains(message, "built against ABI 1.3 or older"));
 }
 
 // -------------------------------------------------------------------------------------------

@@ -43,9 +43,14 @@ struct MaterialDefinition {
   SourceLocation location;
   /// Where each parameter was read (schema order); line 0 where the default was taken.
   std::vector<SourceLocation> parameter_locations;
-  /// Index of a parameter by name in the kind's schema, or -1.
+  /// Index of a parameter by name in the kind's schema, or -1 (for overrides by parameter path
+  /// and card fields; the core's own needs go through properties()).
   int parameter_index(const std::string& name) const;
-  double density() const;
+  /// What the core and contact need of the material (talus_material_properties), as its kind
+  /// computes it from `props` (material_properties.cpp). Throws InputError at the material's card
+  /// when the kind refuses its parameters.
+  talus_material_properties properties() const;
+  double density() const { return properties().density; }
 };
 
 struct SectionDefinition {

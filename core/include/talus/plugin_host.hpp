@@ -134,8 +134,10 @@ class PluginRegistry {
   std::vector<ContactKindEntry> contacts_;
 };
 
-/// Checks one material kind's table; returns an empty string when valid, else the reason.
-std::string validate_material_kind(const talus_material_kind& kind);
+/// Checks one material kind's table, of a plugin built against ABI 1.`plugin_abi_minor`;
+/// returns an empty string when valid, else the reason.
+std::string validate_material_kind(const talus_material_kind& kind,
+                                   uint32_t plugin_abi_minor = TALUS_ABI_VERSION_MINOR);
 std::string validate_element_kind(const talus_element_kind& kind);
 std::string validate_contact_kind(const talus_contact_kind& kind);
 

@@ -67,23 +67,14 @@ std::array<int32_t, 4> shell_key(const Model& model, const ElementDefinition& sh
 }  // namespace
 
 double contact_bulk_modulus(const MaterialDefinition& material, const SourceLocation& where) {
-  for (const char* name : {"K", "BULK"}) {
-    const int k = material.parameter_index(name);
-    if (k >= 0) return material.props[static_cast<size_t>(k)];
-  }
-  // E, or YM (*MAT_NULL: the modulus LS-DYNA takes for its contact stiffness).
-  const int e =
-      material.parameter_index("E") >= 0 ? material.parameter_index("E") : material.parameter_index("YM");
-  const int nu =
-      material.parameter_index("nu") >= 0 ? material.parameter_index("nu") : material.parameter_index("PR");
-  if (e >= 0 && nu >= 0) {
-    const double modulus = material.props[static_cast<size_t>(e)],
-                 ratio = material.props[static_cast<size_t>(nu)];
-    return modulus / (3.0 * (1.0 - 2.0 * std::min(ratio, 0.49)));
-  }
-  throw InputError(
-      where, "contact: material " + std::to_string(material.id) + " (" + material.keyword +
-                 ") gives no bulk modulus for the penalty stiffness (no E or YM and nu or PR, K or BULK)");
+  const double modulus = material.properties().contact_bulk_modulus;
+  if (modulus > 0.0) return modulus;
+  const bool before_abi_1_4 = material.kind->properties == nullptr;
+  throw InputError(where, "contact: material " + std::to_string(material.id) + " (" + material.keyword + ", kind '" +
+                              material.kind->name + "') states no bulk modulus for the penalty stiffness" +
+                              (before_abi_1_4 ? " (its plugin was built against ABI 1.3 or older, before materials "
+                                                "stated it; rebuild it against ABI 1.4)"
+                                              : ""));
 }
 
 ContactSide build_contact_side(const Model& model, const ContactDefinition& contact, bool slave,

@@ -5,8 +5,8 @@
 // hexahedron, 3 of a tetrahedron) that belong to exactly one element of the parts chosen, with
 // their nodes ordered counter-clockwise seen from outside, so that the bilinear normal
 // (x1 - x0) x (x3 - x0) points out of the body. Each segment carries the stiffness data of its
-// element for the penalty (LS-DYNA's f K A^2 / V): the bulk modulus K of the element's material
-// (E / (3 (1 - 2 nu)) from its E and PR, or its K / BULK parameter), the segment's reference area
+// element for the penalty (LS-DYNA's f K A^2 / V): the bulk modulus K the element's material
+// states for it (talus_material_properties::contact_bulk_modulus), the segment's reference area
 // A and the element's reference volume V.
 #pragma once
 
@@ -67,9 +67,9 @@ struct DeletedElements {
 ContactSide build_contact_side(const Model& model, const ContactDefinition& contact, bool slave,
                                const DeletedElements* deleted = nullptr);
 
-/// The bulk modulus of a material for the penalty stiffness: its K or BULK parameter, else
-/// E / (3 (1 - 2 nu)) from E (or YM, *MAT_NULL's) and nu (or PR). Throws InputError at `where` when it has
-/// neither.
+/// The bulk modulus of a material for the penalty stiffness, as its kind states it
+/// (talus_material_properties::contact_bulk_modulus). Throws InputError at `where` when the kind
+/// states none (0).
 double contact_bulk_modulus(const MaterialDefinition& material, const SourceLocation& where);
 
 }  // namespace talus

@@ -19,11 +19,6 @@ int MaterialDefinition::parameter_index(const std::string& name) const {
   return -1;
 }
 
-double MaterialDefinition::density() const {
-  const int k = parameter_index("density");
-  return k >= 0 ? props[static_cast<size_t>(k)] : 0.0;
-}
-
 const std::vector<ElementFamily>& element_families() {
   static const std::vector<ElementFamily> families = {{"*ELEMENT_SOLID", "*SECTION_SOLID", 0},
                                                       {"*ELEMENT_SHELL", "*SECTION_SHELL", 5},

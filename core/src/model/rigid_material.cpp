@@ -66,6 +66,14 @@ int check_rigid_parameters(const double* props, char* message, uint32_t capacity
   return TALUS_STATUS_OK;
 }
 
+/// Density and contact modulus from RO, E and PR (talus_material_properties).
+int rigid_properties(const double* props, talus_material_properties* properties, char*, uint32_t) {
+  properties->density = props[rigid_density];
+  const double ratio = props[rigid_poisson_ratio] < 0.49 ? props[rigid_poisson_ratio] : 0.49;
+  properties->contact_bulk_modulus = props[rigid_youngs_modulus] / (3.0 * (1.0 - 2.0 * ratio));
+  return TALUS_STATUS_OK;
+}
+
 int never_updated(const talus_material_block* block) {
   std::snprintf(block->message, block->message_capacity, "a rigid part's elements are not computed");
   return TALUS_STATUS_ERROR;
@@ -84,7 +92,8 @@ const talus_material_kind kind = {
     static_cast<uint32_t>(rigid_keywords.size()),
     TALUS_KINEMATICS_STRAIN_INCREMENT,
     check_rigid_parameters,
-    never_updated};
+    never_updated,
+    rigid_properties};
 
 }  // namespace
 

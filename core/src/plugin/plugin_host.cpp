@@ -140,7 +140,7 @@ constexpr uint32_t material_kind_size_v1_0 =
     offsetof(talus_material_kind, update) + sizeof(talus_material_kind::update);
 constexpr uint32_t element_kind_size_v1_0 =
     offsetof(talus_element_kind, workspace_size) + sizeof(talus_element_kind::workspace_size);
-static_assert(material_kind_size_v1_0 == sizeof(talus_material_kind) &&
+static_assert(material_kind_size_v1_0 < sizeof(talus_material_kind) &&
                   element_kind_size_v1_0 < sizeof(talus_element_kind),
               "a kind struct of ABI 1.0 must stay a prefix of the current one; minors only append");
 
@@ -189,7 +189,7 @@ std::optional<Clash> first_keyword_clash(const std::vector<Entry>& candidates, s
 
 }  // namespace
 
-std::string validate_material_kind(const talus_material_kind& kind) {
+std::string validate_material_kind(const talus_material_kind& kind, uint32_t plugin_abi_minor) {
   if (kind.struct_size < sizeof(talus_material_kind)) return "material kind with a short struct_size";
   if (empty_text(kind.name)) return "a material kind has no name";
   const std::string who = std::string("material kind '") + kind.name + "': ";
@@ -199,8 +199,11 @@ std::string validate_material_kind(const talus_material_kind& kind) {
       kind.kinematics != TALUS_KINEMATICS_DEFORMATION_GRADIENT &&
       kind.kinematics != TALUS_KINEMATICS_ELONGATION)
     return who + "kinematics must be exactly one of STRAIN_INCREMENT, DEFORMATION_GRADIENT or ELONGATION";
-  // A force-elongation law (discrete elements) has no mass of its own: density is optional.
-  const bool needs_density = kind.kinematics != TALUS_KINEMATICS_ELONGATION;
+  // From ABI 1.4 the kind states its density and contact modulus (properties). Before, the
+  // density was its parameter "density", which a force-elongation law (no mass) could lack.
+  if (plugin_abi_minor >= 4 && kind.properties == nullptr)
+    return who + "no properties function (required from ABI 1.4: the density and contact bulk modulus)";
+  const bool needs_density_parameter = kind.properties == nullptr && kind.kinematics != TALUS_KINEMATICS_ELONGATION;
   if (kind.n_parameters > 0 && kind.parameters == nullptr) return who + "parameters missing";
   bool has_density = false;
   std::set<std::string> names;
@@ -209,13 +212,14 @@ std::string validate_material_kind(const talus_material_kind& kind) {
     if (!problem.empty()) return who + problem;
     if (!names.insert(kind.parameters[k].name).second)
       return who + "parameter '" + kind.parameters[k].name + "' is declared twice";
-    if (std::strcmp(kind.parameters[k].name, "density") == 0) {
+    if (needs_density_parameter && std::strcmp(kind.parameters[k].name, "density") == 0) {
       if (std::strcmp(kind.parameters[k].dimension, "density") != 0)
-        return who + "parameter 'density' must have dimension \"density\"";
+        return who + "parameter 'density' must have dimension \"density\" (ABI 1.3 and older)";
       has_density = true;
     }
   }
-  if (needs_density && !has_density) return who + "no 'density' parameter (the core needs it for the mass)";
+  if (needs_density_parameter && !has_density)
+    return who + "no 'density' parameter (an ABI 1.3 or older kind states its density by it)";
   const std::string state_problem = validate_state(kind.state_variables, kind.n_state_variables);
   if (!state_problem.empty()) return who + state_problem;
   if (kind.n_keywords > 0 && kind.keywords == nullptr) return who + "keyword bindings missing";
@@ -400,7 +404,7 @@ LoadResult PluginRegistry::load(const std::filesystem::path& library_path) {
     for (uint32_t k = 0; k < factory->n_kinds; ++k) {
       library->material_kinds.push_back(copy_table_item(factory->kinds, k, material_kind_size_v1_0));
       const talus_material_kind& kind = library->material_kinds.back();
-      const std::string problem = validate_material_kind(kind);
+      const std::string problem = validate_material_kind(kind, entry->abi_version_minor);
       if (!problem.empty()) return invalid(problem);
       new_materials.push_back({&kind, library->origin});
     }

@@ -39,7 +39,7 @@ constexpr std::array<talus_parameter, n_parameters> penalty_parameters = {
               "-", 0.0, 0.0, 1.0, TALUS_PARAMETER_INTEGER),
     parameter("SOFSCL", "scale of the soft-constraint stiffness (SOFT = 1)", "-", 0.1, 0.0, unbounded),
     parameter("SLSFAC", "penalty scale (LS-DYNA *CONTROL_CONTACT SLSFAC, not read from the deck)", "-", 0.1,
-              0.0, unbounded),
+              0.0, unbounded, TALUS_PARAMETER_CONTACT_PENALTY_SCALE),
 };
 
 constexpr std::array<talus_state_variable, 3> tangential_state = {

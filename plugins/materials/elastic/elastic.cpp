@@ -35,6 +35,10 @@ struct Elastic {
       keyword("*MAT_ELASTIC", elastic_card_fields), keyword("*MAT_001", elastic_card_fields)};
   static constexpr uint32_t kinematics = TALUS_KINEMATICS_STRAIN_INCREMENT;
 
+  /// Contact penalty stiffness: K = E / (3 (1 - 2 min(nu, 0.49))) (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) {
+    return talus::sdk::bulk_modulus_from_youngs_modulus(props[youngs_modulus], props[poisson_ratio]);
+  }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density);
     const double e = points.prop(youngs_modulus);

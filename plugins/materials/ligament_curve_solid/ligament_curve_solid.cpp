@@ -107,6 +107,8 @@ struct LigamentCurveSolid {
     return talus::fibre::check_direction(props + fibre_x, message, capacity);
   }
 
+  /// Contact penalty stiffness: the matrix's bulk modulus K (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) { return props[bulk_modulus]; }
   static void update(talus::sdk::MaterialPoints& points) {
     talus::sdk::PiecewiseLinear force;
     const auto curve_id = static_cast<int64_t>(points.prop(force_curve));

@@ -107,6 +107,8 @@ struct LigamentWeiss {
     return TALUS_STATUS_OK;
   }
 
+  /// Contact penalty stiffness: the matrix's bulk modulus K (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) { return props[bulk_modulus]; }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho0 = points.prop(density), matrix_c1 = points.prop(c1), k = points.prop(bulk_modulus);
     const double toe_scale = points.prop(c3), toe_rate = points.prop(c4), linear_modulus = points.prop(c5);

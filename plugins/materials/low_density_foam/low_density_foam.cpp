@@ -148,6 +148,11 @@ struct LowDensityFoam {
     return slope;
   }
 
+  /// Contact penalty stiffness: K = E / 3, the small-strain bulk modulus of the tension modulus E
+  /// with the law's zero Poisson's ratio (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) {
+    return talus::sdk::bulk_modulus_from_youngs_modulus(props[tension_modulus], 0.0);
+  }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density), e = points.prop(tension_modulus);
     const double cutoff = points.prop(tension_cutoff) > 0.0 ? points.prop(tension_cutoff) : HUGE_VAL;

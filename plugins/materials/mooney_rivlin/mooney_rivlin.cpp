@@ -91,6 +91,13 @@ struct MooneyRivlin {
       keyword("*MAT_MOONEY-RIVLIN_RUBBER", card_fields), keyword("*MAT_027", card_fields)};
   static constexpr uint32_t kinematics = TALUS_KINEMATICS_DEFORMATION_GRADIENT;
 
+  /// Contact penalty stiffness: K = E / (3 (1 - 2 min(nu, 0.49))) with the small-strain
+  /// E = 2 G (1 + nu), G = 2 (A + B) (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) {
+    const double shear_modulus = 2.0 * (props[a_constant] + props[b_constant]);
+    const double nu = props[poisson_ratio];
+    return talus::sdk::bulk_modulus_from_youngs_modulus(2.0 * shear_modulus * (1.0 + nu), nu);
+  }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density);
     const double nu = points.prop(poisson_ratio);

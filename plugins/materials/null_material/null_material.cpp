@@ -82,6 +82,11 @@ struct NullMaterial {
     return TALUS_STATUS_OK;
   }
 
+  /// Contact penalty stiffness: K = YM / (3 (1 - 2 min(PR, 0.49))), the modulus LS-DYNA asks of a
+  /// null material for its contact (talus_material_properties); YM = 0 leaves contact refused.
+  static double contact_bulk_modulus(const double* props) {
+    return talus::sdk::bulk_modulus_from_youngs_modulus(props[youngs_modulus], props[poisson_ratio]);
+  }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density), e = points.prop(youngs_modulus), nu = points.prop(poisson_ratio);
     const double plane_wave_modulus = e * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu));

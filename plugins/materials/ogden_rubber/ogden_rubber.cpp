@@ -55,6 +55,12 @@ struct OgdenRubber {
       keyword("*MAT_OGDEN_RUBBER", ogden::card_fields), keyword("*MAT_077_O", ogden::card_fields)};
   static constexpr uint32_t kinematics = TALUS_KINEMATICS_DEFORMATION_GRADIENT;
 
+  /// Contact penalty stiffness: K = E / (3 (1 - 2 min(nu, 0.49))) with the small-strain
+  /// E = 2 G (1 + nu), G = 1/2 sum MUi ALPHAi (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) {
+    const double nu = props[ogden::poisson_ratio];
+    return talus::sdk::bulk_modulus_from_youngs_modulus(2.0 * initial_shear_modulus(props) * (1.0 + nu), nu);
+  }
   static void update(talus::sdk::MaterialPoints& points) {
     const double* props = points.raw().props;
     const double rho = props[ogden::density];

@@ -98,6 +98,10 @@ struct PlasticKinematic {
     return TALUS_STATUS_OK;
   }
 
+  /// Contact penalty stiffness: K = E / (3 (1 - 2 min(nu, 0.49))) (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) {
+    return talus::sdk::bulk_modulus_from_youngs_modulus(props[youngs_modulus], props[poisson_ratio]);
+  }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density), e = points.prop(youngs_modulus),
                  et = points.prop(tangent_modulus);

@@ -196,6 +196,8 @@ struct SimplifiedRubber {
     return curve;
   }
 
+  /// Contact penalty stiffness: the bulk modulus KM (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) { return props[bulk_modulus]; }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density), k = points.prop(bulk_modulus);
     const UniaxialCurve curve = curve_of(points);

@@ -64,6 +64,8 @@ struct Viscoelastic {
                                                                     keyword("*MAT_006", card_fields)};
   static constexpr uint32_t kinematics = TALUS_KINEMATICS_STRAIN_INCREMENT;
 
+  /// Contact penalty stiffness: the bulk modulus BULK (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) { return props[bulk_modulus]; }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density);
     const double k = points.prop(bulk_modulus);

@@ -38,6 +38,8 @@ struct NeoHookean {
   static constexpr std::array<talus_keyword_binding, 1> keywords = {keyword("*MAT_NEO_HOOKEAN", card_fields)};
   static constexpr uint32_t kinematics = TALUS_KINEMATICS_DEFORMATION_GRADIENT;
 
+  /// The bulk modulus the contact penalty stiffness takes (talus_material_properties).
+  static double contact_bulk_modulus(const double* props) { return props[bulk_modulus]; }
   static void update(talus::sdk::MaterialPoints& points) {
     const double rho = points.prop(density);
     const double mu = points.prop(shear_modulus);

@@ -30,7 +30,7 @@ extern "C" {
 #endif
 
 #define TALUS_ABI_VERSION_MAJOR 1
-#define TALUS_ABI_VERSION_MINOR 3
+#define TALUS_ABI_VERSION_MINOR 4
 
 /* ABI history (minor versions only append; see the compatibility rule above):
  *   1.0  the first version.
@@ -61,7 +61,16 @@ extern "C" {
  *        talus_contact_kind; a 1.2 plugin exporting an empty contact table reads unchanged).
  *   1.3: injury criteria: talus_injury_factory.kinds points to talus_injury_kind entries; new
  *        structs talus_channel_role, talus_channel_history, talus_injury_result and
- *        talus_injury_evaluation (the TALUS_FACTORY_INJURY section below). */
+ *        talus_injury_evaluation (the TALUS_FACTORY_INJURY section below).
+ *   1.4: kinds state what the core needs of them, so that the core looks up no parameter by
+ *        its name: talus_material_kind.properties fills a talus_material_properties (the mass
+ *        density, and the bulk modulus of the contact penalty stiffness) from the parameters;
+ *        TALUS_PARAMETER_CONTACT_PENALTY_SCALE marks the contact parameter that *CONTROL_CONTACT
+ *        SLSFAC sets. For a kind built against 1.0 to 1.3 (a struct_size without `properties`)
+ *        the core keeps the contract of those versions: the density is the parameter named
+ *        "density", the penalty scale the parameter named "SLSFAC", and such a material gives
+ *        contact no bulk modulus (contact on its parts is refused, naming the kind).
+ * The versioning policy (what bumps the minor and what the major) is in docs/plugin_guide.md. */
 
 /* The one symbol a plugin library exports. */
 #define TALUS_PLUGIN_ENTRY_SYMBOL "talus_plugin_entry_v1"
@@ -124,6 +133,9 @@ enum talus_parameter_flags {
   TALUS_PARAMETER_INTEGER = 1u << 2,  /* value must be integral */
   TALUS_PARAMETER_CURVE = 1u << 3,    /* value is a load-curve id */
   TALUS_PARAMETER_ARRAY = 1u << 4,    /* one of a numbered family (e.g. MU1..MU8) */
+  /* ABI 1.4, contact kinds: the penalty scale factor that *CONTROL_CONTACT SLSFAC sets for every
+   * interface (at most one parameter of a kind carries it). */
+  TALUS_PARAMETER_CONTACT_PENALTY_SCALE = 1u << 5,
 };
 
 typedef struct talus_parameter {
@@ -232,11 +244,28 @@ typedef struct talus_material_block {
   double* damping;
 } talus_material_block;
 
+/* ABI 1.4. What the core and contact need of a material, from its parameters (the reference
+ * state): the kind computes it, so that the core never reads a parameter by its name. */
+typedef struct talus_material_properties {
+  uint32_t struct_size;
+  /* Mass density in the reference configuration (mass/length^3), for the lumped masses; 0 for a
+   * TALUS_KINEMATICS_ELONGATION kind (a discrete element carries no mass of its own). */
+  double density;
+  /* The bulk modulus K (stress) that the contact penalty stiffness of a segment on this material
+   * takes (f K A^2 / V for a solid's face, f K A / max diagonal for a shell's). A law with a bulk
+   * modulus among its parameters gives it; a law written with a Young's modulus E and Poisson's
+   * ratio nu gives E / (3 (1 - 2 min(nu, 0.49))), a hyperelastic law the same with E = 2 G (1 + nu)
+   * and G its small-strain shear modulus. 0: contact on this material is refused. */
+  double contact_bulk_modulus;
+} talus_material_properties;
+
 typedef struct talus_material_kind {
   uint32_t struct_size;
   const char* name; /* unique across all loaded plugins, e.g. "elastic" */
   const char* doc;
-  const talus_parameter* parameters; /* must include "density" (dimension "density") */
+  /* Before ABI 1.4 a kind other than TALUS_KINEMATICS_ELONGATION had to declare a parameter
+   * "density" (dimension "density"); from 1.4 the density comes from `properties`. */
+  const talus_parameter* parameters;
   uint32_t n_parameters;
   const talus_state_variable* state_variables;
   uint32_t n_state_variables;
@@ -246,6 +275,11 @@ typedef struct talus_material_kind {
   /* Optional: checks relations between parameters beyond their bounds. */
   int (*check_parameters)(const double* props, char* message, uint32_t message_capacity);
   int (*update)(const talus_material_block* block);
+  /* ABI 1.4, required from 1.4 on: fills `properties` (whose struct_size the core sets) from the
+   * kind's parameters `props`, which have passed their bounds and check_parameters. Returns
+   * TALUS_STATUS_OK, or an error status with a reason in `message`. */
+  int (*properties)(const double* props, talus_material_properties* properties, char* message,
+                    uint32_t message_capacity);
 } talus_material_kind;
 
 typedef struct talus_material_factory {

@@ -9,8 +9,12 @@
 //   static void update(talus::sdk::MaterialPoints& points);  (may throw)
 // and optionally
 //   static int check_parameters(const double* props, char* message, uint32_t capacity);
-// for relations between parameters beyond their bounds (may throw). `material_kind<Law>()` gives
-// the C table entry; TALUS_DEFINE_MATERIAL_PLUGIN(ID, VERSION, Law...) a whole plugin of laws.
+// for relations between parameters beyond their bounds (may throw), and
+//   static double contact_bulk_modulus(const double* props);
+// the bulk modulus of the contact penalty stiffness (talus_material_properties; a law without it
+// gets 0, so contact on its parts is refused). The density the core takes is the parameter
+// "density" of the law's schema (0 for a force-elongation law without one). `material_kind<Law>()`
+// gives the C table entry; TALUS_DEFINE_MATERIAL_PLUGIN(ID, VERSION, Law...) a whole plugin.
 #pragma once
 
 #include <talus/abi.h>
@@ -97,6 +101,45 @@ int material_check_entry(const double* props, char* message, uint32_t capacity) 
   return guarded_call(message, capacity, [&]() { return Law::check_parameters(props, message, capacity); });
 }
 
+/// Whether a law states the bulk modulus of its contact penalty stiffness.
+template <class Law>
+concept StatesContactBulkModulus = requires(const double* props) {
+  { Law::contact_bulk_modulus(props) } -> std::convertible_to<double>;
+};
+
+/// The index of the law's parameter "density", or -1 (found when the table is built).
+template <class Law>
+constexpr int density_parameter_index() {
+  for (size_t k = 0; k < Law::parameters.size(); ++k) {
+    const char* name = Law::parameters[k].name;
+    const char* wanted = "density";
+    size_t c = 0;
+    while (name[c] != '\0' && name[c] == wanted[c]) ++c;
+    if (name[c] == '\0' && wanted[c] == '\0') return static_cast<int>(k);
+  }
+  return -1;
+}
+
+/// The E / (3 (1 - 2 min(nu, 0.49))) of talus_material_properties::contact_bulk_modulus.
+constexpr double bulk_modulus_from_youngs_modulus(double youngs_modulus, double poisson_ratio) {
+  const double ratio = poisson_ratio < 0.49 ? poisson_ratio : 0.49;
+  return youngs_modulus / (3.0 * (1.0 - 2.0 * ratio));
+}
+
+template <class Law>
+int material_properties_entry(const double* props, talus_material_properties* properties, char* message,
+                              uint32_t capacity) {
+  return guarded_call(message, capacity, [&]() {
+    constexpr int density = density_parameter_index<Law>();
+    static_assert(density >= 0 || Law::kinematics == TALUS_KINEMATICS_ELONGATION,
+                  "a material law of solids or shells declares a parameter \"density\"");
+    properties->density = density >= 0 ? props[density] : 0.0;
+    properties->contact_bulk_modulus = 0.0;
+    if constexpr (StatesContactBulkModulus<Law>) properties->contact_bulk_modulus = Law::contact_bulk_modulus(props);
+    return static_cast<int>(TALUS_STATUS_OK);
+  });
+}
+
 /// The C table entry for a law; see the header comment for what Law must provide.
 template <class Law>
 constexpr talus_material_kind material_kind() {
@@ -111,7 +154,8 @@ constexpr talus_material_kind material_kind() {
                            static_cast<uint32_t>(Law::keywords.size()),
                            Law::kinematics,
                            nullptr,
-                           &material_update_entry<Law>};
+                           &material_update_entry<Law>,
+                           &material_properties_entry<Law>};
   if constexpr (ChecksParameters<Law>) kind.check_parameters = &material_check_entry<Law>;
   return kind;
 }
