@@ -83,7 +83,8 @@ std::string node_set(int id, const std::vector<int>& nodes) {
 std::map<int, std::vector<std::pair<double, double>>> read_vivaplus_curves(const std::string& path) {
   std::ifstream in(path);
   if (!in)
-    throw std::runtime_error("cannot read the VIVA+ ligament curves " + path + " (give the file with --data)");
+    throw std::runtime_error("cannot read the VIVA+ ligament curves " + path +
+                             " (give the file with --data)");
   std::map<int, std::vector<std::pair<double, double>>> curves;
   std::string line;
   while (std::getline(in, line)) {
@@ -231,7 +232,8 @@ void write_case(const Options& options) {
   // of the M50 (de Leva 1996), on the femur and tibia rigid bodies; mid-femur lies beyond the
   // 200 mm bone piece, where the cup and beam are (all one rigid body).
   const int mid_femur = mesh.node({landmarks.mid_femur, 0.0, 0.0});
-  const int f_point = mesh.node({landmarks.f_point, 0.0, 0.0});  // F: the epicondyle midpoint (docs/domain.md)
+  const int f_point =
+      mesh.node({landmarks.f_point, 0.0, 0.0});  // F: the epicondyle midpoint (docs/domain.md)
   const int mid_tibia = mesh.node({landmarks.mid_tibia, 0.0, 0.0});
   const int t_point = mesh.node({1.0, 0.0, 0.0});  // the tibial plateau centre, on the tibia
   femur_extra = {mid_femur, f_point};

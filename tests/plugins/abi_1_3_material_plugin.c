@@ -47,18 +47,10 @@ static int update(const talus_material_block* block) {
   return TALUS_STATUS_OK;
 }
 
-static const talus_material_kind kinds[1] = {{sizeof(talus_material_kind),
-                                              "test_abi_1_3_linear",
-                                              "Linear hypoelastic test law of a plugin built against ABI 1.3.",
-                                              parameters,
-                                              3,
-                                              NULL,
-                                              0,
-                                              keywords,
-                                              1,
-                                              TALUS_KINEMATICS_STRAIN_INCREMENT,
-                                              NULL,
-                                              update}};
+static const talus_material_kind kinds[1] = {
+    {sizeof(talus_material_kind), "test_abi_1_3_linear",
+     "Linear hypoelastic test law of a plugin built against ABI 1.3.", parameters, 3, NULL, 0, keywords, 1,
+     TALUS_KINEMATICS_STRAIN_INCREMENT, NULL, update}};
 
 static const talus_material_factory factory = {sizeof(talus_material_factory), kinds, 1};
 

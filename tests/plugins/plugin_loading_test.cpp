@@ -261,12 +261,14 @@ TEST(PluginLoading, PluginBuiltAgainstThePreviousMinorVersionLoadsAndRuns) {
       "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n" + card({"0"}) + card({"0"}) + card({"1", "1"});
   std::string message;
   try {
-    const talus::Model with_contact = model_of(one_element_deck(material_cards + contact_cards, 1e-3), *registry);
+    const talus::Model with_contact =
+        model_of(one_element_deck(material_cards + contact_cards, 1e-3), *registry);
     talus::Solver contact_solver(with_contact, *registry, talus::RunOptions{});
   } catch (const talus::InputError& error) {
     message = error.what();
   }
-  EXPECT_TRUE(contains(message, "kind 'test_abi_1_3_linear') states no bulk modulus for the penalty stiffness"));
+  EXPECT_TRUE(
+      contains(message, "kind 'test_abi_1_3_linear') states no bulk modulus for the penalty stiffness"));
   EXPECT_TRUE(contains(message, "built against ABI 1.3 or older"));
 }
 

@@ -42,8 +42,7 @@ TEST_F(DeckUnsupported, PhysicsKeywordsStopTheBuildAllListed) {
   const std::string text = base_deck(contact + "*RIGIDWALL_GEOMETRIC_FLAT\n" + card({"0"}) + contact);
   const std::string message = error_of(text, false);
   EXPECT_EQ(message.rfind("deck.k:", 0), 0u) << message;
-  EXPECT_NE(message.find("unsupported keyword *CONTACT_ERODING_SINGLE_SURFACE and 1 more"),
-            std::string::npos)
+  EXPECT_NE(message.find("unsupported keyword *CONTACT_ERODING_SINGLE_SURFACE and 1 more"), std::string::npos)
       << message;
   EXPECT_NE(message.find("*CONTACT_ERODING_SINGLE_SURFACE: 2 time(s), first at deck.k:"), std::string::npos)
       << message;

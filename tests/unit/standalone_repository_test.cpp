@@ -44,7 +44,8 @@ std::vector<std::string> references_outside(const std::filesystem::path& root) {
       size_t line_end = text.find('\n', line_start);
       if (line_end == std::string::npos) line_end = text.size();
       const std::string content = text.substr(line_start, line_end - line_start);
-      for (const std::string* pattern : {&parent_folder_reference, &design_folder_reference, &data_folder_reference})
+      for (const std::string* pattern :
+           {&parent_folder_reference, &design_folder_reference, &data_folder_reference})
         if (content.find(*pattern) != std::string::npos) {
           found.push_back(std::filesystem::relative(path, root).string() + ":" + std::to_string(line) + ": " +
                           content);
@@ -66,15 +67,16 @@ TEST(StandaloneRepository, TheSearchFindsAReferenceToTheFolderBesideTheRepositor
   std::ofstream(folder / "build-any" / "CMakeCache.txt") << parent_folder_reference << "\n";
   const auto found = references_outside(folder.path());
   ASSERT_EQ(found.size(), 2u);
-  EXPECT_TRUE(std::find(found.begin(), found.end(), "docs/notes.md:2: see " + parent_folder_reference + "/x.md") !=
-              found.end());
+  EXPECT_TRUE(std::find(found.begin(), found.end(),
+                        "docs/notes.md:2: see " + parent_folder_reference + "/x.md") != found.end());
 }
 
 TEST(StandaloneRepository, NoFileRefersToTheFolderBesideTheRepository) {
   const auto found = references_outside(TALUS_SOURCE_DIRECTORY);
   std::string listing;
   for (const std::string& line : found) listing += "\n  " + line;
-  EXPECT_TRUE(found.empty()) << found.size() << " lines refer to a folder beside the repository, which a clone "
+  EXPECT_TRUE(found.empty()) << found.size()
+                             << " lines refer to a folder beside the repository, which a clone "
                              << "does not have; use data/ and docs/ instead:" << listing;
 }
 

@@ -70,11 +70,12 @@ double contact_bulk_modulus(const MaterialDefinition& material, const SourceLoca
   const double modulus = material.properties().contact_bulk_modulus;
   if (modulus > 0.0) return modulus;
   const bool before_abi_1_4 = material.kind->properties == nullptr;
-  throw InputError(where, "contact: material " + std::to_string(material.id) + " (" + material.keyword + ", kind '" +
-                              material.kind->name + "') states no bulk modulus for the penalty stiffness" +
-                              (before_abi_1_4 ? " (its plugin was built against ABI 1.3 or older, before materials "
-                                                "stated it; rebuild it against ABI 1.4)"
-                                              : ""));
+  throw InputError(where,
+                   "contact: material " + std::to_string(material.id) + " (" + material.keyword + ", kind '" +
+                       material.kind->name + "') states no bulk modulus for the penalty stiffness" +
+                       (before_abi_1_4 ? " (its plugin was built against ABI 1.3 or older, before materials "
+                                         "stated it; rebuild it against ABI 1.4)"
+                                       : ""));
 }
 
 ContactSide build_contact_side(const Model& model, const ContactDefinition& contact, bool slave,

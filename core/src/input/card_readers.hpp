@@ -23,9 +23,9 @@ struct Handler {
 
 using HandlerTable = std::map<std::string, Handler>;
 
-void add_geometry_cards(HandlerTable& table);   // nodes, elements, parts, sections, sets
-void add_condition_cards(HandlerTable& table);  // curves, constraints, motions, velocities, loads
-void add_control_cards(HandlerTable& table);    // controls, hourglass, output requests
+void add_geometry_cards(HandlerTable& table);    // nodes, elements, parts, sections, sets
+void add_condition_cards(HandlerTable& table);   // curves, constraints, motions, velocities, loads
+void add_control_cards(HandlerTable& table);     // controls, hourglass, output requests
 void add_rigid_body_cards(HandlerTable& table);  // *MAT_RIGID, rigid-body constraints, joints
 
 /// *CONTROL_CONTACT (control_contact_cards.cpp) and *SET_SEGMENT (segment_set_cards.cpp).

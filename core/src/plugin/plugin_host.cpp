@@ -203,7 +203,8 @@ std::string validate_material_kind(const talus_material_kind& kind, uint32_t plu
   // density was its parameter "density", which a force-elongation law (no mass) could lack.
   if (plugin_abi_minor >= 4 && kind.properties == nullptr)
     return who + "no properties function (required from ABI 1.4: the density and contact bulk modulus)";
-  const bool needs_density_parameter = kind.properties == nullptr && kind.kinematics != TALUS_KINEMATICS_ELONGATION;
+  const bool needs_density_parameter =
+      kind.properties == nullptr && kind.kinematics != TALUS_KINEMATICS_ELONGATION;
   if (kind.n_parameters > 0 && kind.parameters == nullptr) return who + "parameters missing";
   bool has_density = false;
   std::set<std::string> names;

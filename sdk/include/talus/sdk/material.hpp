@@ -135,7 +135,8 @@ int material_properties_entry(const double* props, talus_material_properties* pr
                   "a material law of solids or shells declares a parameter \"density\"");
     properties->density = density >= 0 ? props[density] : 0.0;
     properties->contact_bulk_modulus = 0.0;
-    if constexpr (StatesContactBulkModulus<Law>) properties->contact_bulk_modulus = Law::contact_bulk_modulus(props);
+    if constexpr (StatesContactBulkModulus<Law>)
+      properties->contact_bulk_modulus = Law::contact_bulk_modulus(props);
     return static_cast<int>(TALUS_STATUS_OK);
   });
 }
