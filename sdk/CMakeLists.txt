@@ -12,6 +12,11 @@ install(DIRECTORY include/talus DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS talus_sdk EXPORT TalusSDKTargets)
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/TalusSDK)
 install(EXPORT TalusSDKTargets NAMESPACE Talus:: DESTINATION ${config_dir})
+# The ABI version the package announces, read from the header that defines it.
+foreach(part MAJOR MINOR)
+  file(STRINGS include/talus/abi.h line REGEX "^#define TALUS_ABI_VERSION_${part} [0-9]+")
+  string(REGEX REPLACE ".* ([0-9]+)$" "\\1" TALUS_ABI_VERSION_${part} "${line}")
+endforeach()
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/TalusSDKConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/TalusSDKConfig.cmake INSTALL_DESTINATION ${config_dir})
