@@ -41,6 +41,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(sdk)
 add_subdirectory(core)
+add_subdirectory(workflow)
 if(TALUS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -4,7 +4,7 @@ include(GoogleTest)
 
 add_library(talus_test_support INTERFACE)
 target_include_directories(talus_test_support INTERFACE ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(talus_test_support INTERFACE talus_core GTest::gtest GTest::gtest_main
+target_link_libraries(talus_test_support INTERFACE talus_workflow GTest::gtest GTest::gtest_main
                                                    nlohmann_json::nlohmann_json)
 
 # One precompiled header for every test program: GoogleTest and standard headers only (never a

@@ -1,10 +1,12 @@
-# libtalus_core: data model, keyword reader, plugin host, explicit loop, results, studies.
+# libtalus_core: data model, keyword reader, plugin host, explicit loop, results. Studies, injury
+# evaluation, rating and the material-point driver are libtalus_workflow (workflow/).
 add_library(talus_core SHARED
   src/model/error.cpp
   src/model/curve.cpp
   src/model/model.cpp
   src/model/material_properties.cpp
   src/model/dimensions.cpp
+  src/model/units.cpp
   src/input/expression.cpp
   src/input/deck_parameters.cpp
   src/input/field_reader.cpp
@@ -31,6 +33,7 @@ add_library(talus_core SHARED
   src/input/element_family_cards.cpp
   src/input/deck_builder.cpp
   src/plugin/plugin_host.cpp
+  src/plugin/injury_kind_validation.cpp
   src/solver/solver.cpp
   src/solver/time_loop.cpp
   src/solver/rigid_bodies.cpp
@@ -63,34 +66,17 @@ add_library(talus_core SHARED
   src/solver/solid_connectivity.cpp
   src/output/results.cpp
   src/output/history_output.cpp
-  src/study/study_reader.cpp
-  src/study/study_overrides.cpp
-  src/study/study_runs.cpp
-  src/study/study_runner.cpp
-  src/study/study_index.cpp
-  src/study/study_report_section.cpp
-  src/study/report_declaration.cpp
-  src/study/study_sensors.cpp
   src/output/field_sampling.cpp
   src/output/field_output.cpp
   src/output/vtu_file.cpp
-  src/output/pvd_index.cpp
-  src/material/material_point_driver.cpp
-  src/material/curve_table.cpp
-  src/injury/units.cpp
-  src/injury/channel_table.cpp
-  src/injury/injury_kinds.cpp
-  src/injury/injury_evaluation.cpp
-  src/injury/injury_spec_reader.cpp
-  src/injury/run_injury.cpp
-  src/rating/iso18571.cpp)
+  src/output/pvd_index.cpp)
 target_include_directories(talus_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(talus_core PRIVATE TALUS_VERSION_STRING="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
 target_link_libraries(talus_core PRIVATE Threads::Threads)
-target_link_libraries(talus_core PUBLIC Talus::sdk PRIVATE nlohmann_json::nlohmann_json yaml-cpp OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+target_link_libraries(talus_core PUBLIC Talus::sdk PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 install(TARGETS talus_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Standard and third-party headers most of the core's sources include, parsed once (about half of
 # a core file's compile time was parsing them). Never a project header: a source still has to

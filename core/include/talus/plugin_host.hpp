@@ -140,5 +140,7 @@ std::string validate_material_kind(const talus_material_kind& kind,
                                    uint32_t plugin_abi_minor = TALUS_ABI_VERSION_MINOR);
 std::string validate_element_kind(const talus_element_kind& kind);
 std::string validate_contact_kind(const talus_contact_kind& kind);
+/// Checks an injury kind's table (units, CFC classes, roles); injury_kind_validation.cpp.
+std::string validate_injury_kind(const talus_injury_kind& kind);
 
 }  // namespace talus

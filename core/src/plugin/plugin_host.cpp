@@ -1,5 +1,5 @@
 #include <talus/error.hpp>
-#include <talus/injury.hpp>
+
 #include <talus/plugin_host.hpp>
 
 #include <dlfcn.h>

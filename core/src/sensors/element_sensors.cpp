@@ -1,7 +1,7 @@
 // Element sensors (see element_sensors.hpp for what each one measures).
 #include "element_sensors.hpp"
 
-#include "../material/tensor3.hpp"
+#include <talus/tensor3.hpp>
 #include "../output/output_units.hpp"
 #include "../solver/element_block.hpp"
 

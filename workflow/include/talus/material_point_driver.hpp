@@ -15,6 +15,7 @@
 #pragma once
 
 #include <talus/abi.h>
+#include <talus/tensor3.hpp>
 
 #include <array>
 #include <filesystem>
@@ -24,8 +25,6 @@
 #include <vector>
 
 namespace talus {
-
-using Tensor3 = std::array<std::array<double, 3>, 3>;
 
 /// Where a point is driven.
 enum class PathKind {

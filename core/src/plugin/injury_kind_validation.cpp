@@ -1,5 +1,5 @@
-// Checking an injury kind's table before any of its code runs.
-#include <talus/injury.hpp>
+// Checking an injury kind's table before any of its code runs (the plugin host, at load).
+#include <talus/plugin_host.hpp>
 #include <talus/sdk/cfc_filter.hpp>
 #include <talus/units.hpp>
 

@@ -1,11 +1,19 @@
-// Small 3x3 tensor operations for the material-point driver (internal to the core).
+// Small 3x3 tensor operations, for the element sensors (logarithmic strain) and the
+// material-point driver of the workflow library.
 #pragma once
 
-#include <talus/material_point_driver.hpp>
 #include <talus/sdk/symmetric_eigen.hpp>
 
+#include <array>
 #include <cmath>
 #include <utility>
+
+namespace talus {
+
+/// A 3 x 3 tensor, row-major: t[i][j].
+using Tensor3 = std::array<std::array<double, 3>, 3>;
+
+}  // namespace talus
 
 namespace talus::tensor3 {
 

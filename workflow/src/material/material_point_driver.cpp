@@ -5,7 +5,7 @@
 #include <talus/model.hpp>
 #include <talus/nearest_name.hpp>
 
-#include "tensor3.hpp"
+#include <talus/tensor3.hpp>
 
 #include <talus/sdk/tensor_state.hpp>
 

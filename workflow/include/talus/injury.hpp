@@ -99,7 +99,5 @@ InjuryReport evaluate_injury(const talus_injury_kind& kind,
 /// "note": "..."}, ...}, keyed by result name in the kind's order, pretty-printed.
 std::string injury_results_json(const InjuryReport& report);
 
-/// Checks a kind's table; empty when valid, else the reason.
-std::string validate_injury_kind(const talus_injury_kind& kind);
 
 }  // namespace talus
