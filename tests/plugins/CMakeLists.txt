@@ -15,6 +15,7 @@ set(test_plugins
   talus_test_duplicate_kind_name:duplicate_kind_name_plugin.cpp
   talus_test_duplicate_keyword:duplicate_keyword_plugin.cpp
   talus_test_parameter_without_doc:parameter_without_doc_plugin.cpp
+  talus_test_unknown_dimension:unknown_dimension_plugin.cpp
   talus_test_missing_properties:missing_properties_plugin.cpp
   talus_test_throwing_material:throwing_material_plugin.cpp
   talus_test_element_families:element_families_plugin.cpp

@@ -140,6 +140,12 @@ INSTANTIATE_TEST_SUITE_P(
                       LoadStatus::invalid_descriptor,
                       {"invalid descriptor", "material kind 'test_parameter_without_doc'",
                        "parameter 'shear_modulus' has no doc string"}},
+        // A dimension is checked at load, not first when a deck converts units.
+        RefusedPlugin{"unknown_dimension",
+                      test_plugin("talus_test_unknown_dimension"),
+                      LoadStatus::invalid_descriptor,
+                      {"invalid descriptor", "material kind 'test_unknown_dimension'",
+                       "parameter 'bulk_modulus' has dimension 'stres', which is not one the core knows"}},
         // ABI 1.2: a TALUS_STATE_TENSOR variable needs five more after it.
         RefusedPlugin{"truncated_tensor_state",
                       test_plugin("talus_test_truncated_tensor_state"),

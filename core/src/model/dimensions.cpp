@@ -1,6 +1,7 @@
 #include <talus/dimensions.hpp>
 
 #include <array>
+#include <string>
 #include <utility>
 
 namespace talus {
@@ -12,7 +13,7 @@ struct NamedDimension {
 };
 
 // Powers of (mass, length, time); force = mass length / time^2.
-constexpr std::array<NamedDimension, 18> dimensions = {{
+constexpr std::array<NamedDimension, 26> dimensions = {{
     {"-", {0, 0, 0}},
     {"dimensionless", {0, 0, 0}},
     {"curve", {0, 0, 0}},
@@ -28,9 +29,17 @@ constexpr std::array<NamedDimension, 18> dimensions = {{
     {"force", {1, 1, -2}},
     {"stress", {1, -1, -2}},
     {"energy", {1, 2, -2}},
-    {"stiffness", {1, 0, -2}},   // force per length
-    {"viscosity", {1, -1, -1}},  // stress times time
-    {"damping", {1, 0, -1}},     // force per velocity (discrete dampers)
+    {"stiffness", {1, 0, -2}},     // force per length
+    {"viscosity", {1, -1, -1}},    // stress times time
+    {"damping", {1, 0, -1}},       // force per velocity (discrete dampers)
+    {"angle", {0, 0, 0}},          // radians
+    {"moment", {1, 2, -2}},        // force times length
+    {"moment/angle", {1, 2, -2}},  // rotational stiffness
+    {"time/length", {0, -1, 1}},   // per velocity (the contact friction decay DC)
+    {"mass/length", {1, -1, 0}},   // a beam's mass per length
+    {"mass/area", {1, -2, 0}},     // a shell's non-structural mass per area
+    {"mass*length^2", {1, 2, 0}},  // rotational inertia
+    {"length^4", {0, 4, 0}},       // second moment of area
 }};
 
 }  // namespace
@@ -42,9 +51,12 @@ std::optional<Dimension> dimension_of(std::string_view name) {
 }
 
 const char* known_dimension_names() {
-  return "-, dimensionless, curve, mass, length, time, 1/time, area, volume, density, velocity, "
-         "acceleration, "
-         "force, stress, energy, stiffness, viscosity, damping";
+  static const std::string names = [] {
+    std::string list;
+    for (const auto& entry : dimensions) list += (list.empty() ? "" : ", ") + std::string(entry.name);
+    return list;
+  }();
+  return names.c_str();
 }
 
 }  // namespace talus

@@ -1,5 +1,6 @@
 #include <talus/error.hpp>
 
+#include <talus/dimensions.hpp>
 #include <talus/plugin_host.hpp>
 
 #include <dlfcn.h>
@@ -105,6 +106,11 @@ std::string validate_parameter(const talus_parameter& parameter) {
   if (empty_text(parameter.doc)) return std::string("parameter '") + parameter.name + "' has no doc string";
   if (empty_text(parameter.dimension))
     return std::string("parameter '") + parameter.name + "' has no dimension";
+  // Checked here, at load, so that a misspelt dimension does not wait for the first deck that
+  // converts units (*INCLUDE_TRANSFORM) or an output that labels them.
+  if (!dimension_of(parameter.dimension))
+    return std::string("parameter '") + parameter.name + "' has dimension '" + parameter.dimension +
+           "', which is not one the core knows (" + known_dimension_names() + ")";
   if (!(parameter.lower_bound <= parameter.upper_bound))
     return std::string("parameter '") + parameter.name + "' has a lower bound above its upper";
   return {};

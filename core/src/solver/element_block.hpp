@@ -14,6 +14,7 @@ namespace talus {
 struct ElementBlock {
   const PartDefinition* part = nullptr;
   const MaterialDefinition* material = nullptr;
+  double density = 0.0;  ///< the material's, asked of its kind once when the block is built
   const ElementKindEntry* element = nullptr;
   talus_element_controls controls{};
   int n = 0;

@@ -17,7 +17,7 @@ std::vector<double> MassScaling::apply(std::vector<std::unique_ptr<ElementBlock>
   step_factor_.assign(blocks.size(), {});
   for (size_t b = 0; b < blocks.size(); ++b) {
     ElementBlock& block = *blocks[b];
-    const double density = block.material->density();
+    const double density = block.density;
     bool any = false;
     std::vector<double> factor(static_cast<size_t>(block.ld), 1.0);
     for (int e = 0; e < block.n; ++e) {

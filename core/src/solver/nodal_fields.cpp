@@ -140,7 +140,7 @@ void NodalFields::accumulate(const std::array<std::vector<double>, 3>& positions
     data.controls = &block.controls;
     data.material = block.material->kind;
     data.material_props = block.material->props.data();
-    data.density = block.material->density();
+    data.density = block.density;
     block.failed_item = -1;
     block.message[0] = '\0';
     data.failed_item = &block.failed_item;

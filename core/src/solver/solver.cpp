@@ -201,6 +201,7 @@ void Solver::build_blocks() {
         auto block = std::make_unique<ElementBlock>();
         block->part = &part;
         block->material = &material;
+        block->density = material.density();
         block->element = kind;
         block->controls = controls;
         block->n = static_cast<int>(std::min<size_t>(static_cast<size_t>(ld), elements.size() - first));
@@ -315,7 +316,7 @@ void Solver::compute_mass() {
     }
     data.material = block->material->kind;
     data.material_props = block->material->props.data();
-    data.density = block->material->density();
+    data.density = block->density;
     data.failed_item = &block->failed_item;
     data.message = block->message;
     data.message_capacity = sizeof(block->message);
@@ -380,7 +381,7 @@ void Solver::compute_forces(double time, double dt) {
     data.controls = &block.controls;
     data.material = block.material->kind;
     data.material_props = block.material->props.data();
-    data.density = block.material->density();
+    data.density = block.density;
     data.stress_old = block.stress[old_state].data();
     data.stress_new = block.stress[new_state].data();
     data.material_state_old = block.material_state[old_state].data();
