@@ -27,9 +27,9 @@ using talus::sdk::state_variable;
 // ---- test_torsion_link --------------------------------------------------------------------
 
 constexpr std::array<talus_parameter, 3> torsion_section = {
-    required_parameter("stiffness", "torsional stiffness about z", "moment/angle", 0.0),
-    required_parameter("rotary_inertia", "rotary inertia lumped at each node", "mass*length^2", 0.0),
-    parameter("nodal_mass", "mass lumped at each node", "mass", 1.0, 0.0)};
+    required_parameter("stiffness", "torsional stiffness about z", "moment/angle", {0.0}),
+    required_parameter("rotary_inertia", "rotary inertia lumped at each node", "mass*length^2", {0.0}),
+    parameter("nodal_mass", "mass lumped at each node", "mass", 1.0, {0.0})};
 // Card 1: SECID, ELFORM (read by the core); card 2: stiffness, rotary inertia, nodal mass.
 constexpr std::array<talus_card_field, 5> torsion_fields = {
     field(0, 10, "id"), field(0, 10, nullptr), field(1, 10, "stiffness"), field(1, 10, "rotary_inertia"),
@@ -76,8 +76,8 @@ struct TorsionLink {
 // ---- test_shell_reader --------------------------------------------------------------------
 
 constexpr std::array<talus_parameter, 2> shell_section = {
-    parameter("areal_mass", "mass per unit thickness lumped at each node", "mass/length", 1.0, 0.0),
-    parameter("thickness", "T1: thickness when the element gives none", "length", 0.0, 0.0)};
+    parameter("areal_mass", "mass per unit thickness lumped at each node", "mass/length", 1.0, {0.0}),
+    parameter("thickness", "T1: thickness when the element gives none", "length", 0.0, {0.0})};
 // Card 1: SECID ELFORM SHRF NIP PROPT QR ICOMP SETYP; card 2: T1 T2 T3 T4 ...; the areal mass
 // stands in the place of SHRF.
 constexpr std::array<talus_card_field, 5> shell_fields = {field(0, 10, "id"), field(0, 10, nullptr),

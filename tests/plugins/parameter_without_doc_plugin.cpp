@@ -10,9 +10,9 @@ struct UndocumentedParameterMaterial {
   static constexpr const char* doc = "Test kind with an undocumented parameter.";
   static constexpr std::array<talus_parameter, 3> parameters = {
       talus::sdk::required_parameter("density", "Mass density in the reference configuration", "density",
-                                     0.0),
-      talus::sdk::required_parameter("bulk_modulus", "Bulk modulus K", "stress", 0.0),
-      talus::sdk::required_parameter("shear_modulus", "", "stress", 0.0)};  // the defect
+                                     {0.0}),
+      talus::sdk::required_parameter("bulk_modulus", "Bulk modulus K", "stress", {0.0}),
+      talus::sdk::required_parameter("shear_modulus", "", "stress", {0.0})};  // the defect
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 1> keywords = {
       talus::sdk::keyword("*MAT_TEST_PARAMETER_WITHOUT_DOC", talus_test::linear_card_fields)};

@@ -19,9 +19,10 @@ namespace talus_test {
 enum LinearParameter : int { density = 0, bulk_modulus = 1, shear_modulus = 2 };
 
 inline constexpr std::array<talus_parameter, 3> linear_parameters = {
-    talus::sdk::required_parameter("density", "Mass density in the reference configuration", "density", 0.0),
-    talus::sdk::required_parameter("bulk_modulus", "Bulk modulus K", "stress", 0.0),
-    talus::sdk::required_parameter("shear_modulus", "Shear modulus G", "stress", 0.0)};
+    talus::sdk::required_parameter("density", "Mass density in the reference configuration", "density",
+                                   {0.0}),
+    talus::sdk::required_parameter("bulk_modulus", "Bulk modulus K", "stress", {0.0}),
+    talus::sdk::required_parameter("shear_modulus", "Shear modulus G", "stress", {0.0})};
 
 inline constexpr std::array<talus_card_field, 4> linear_card_fields = {
     talus::sdk::field(0, 10, "id"), talus::sdk::field(0, 10, "density"),

@@ -23,7 +23,7 @@ struct ThrowingMaterial {
       talus_test::linear_parameters[0], talus_test::linear_parameters[1], talus_test::linear_parameters[2],
       talus::sdk::parameter("failure_time", "Time from which update throws", "time", 0.0),
       talus::sdk::parameter("non_standard_exception", "1: throw an int instead of a std::runtime_error", "-",
-                            0.0, 0.0, 1.0, TALUS_PARAMETER_INTEGER)};
+                            0.0, {0.0, 1.0}, TALUS_PARAMETER_INTEGER)};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 1> keywords = {
       talus::sdk::keyword("*MAT_TEST_THROWING", card_fields)};

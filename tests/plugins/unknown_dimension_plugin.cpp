@@ -11,9 +11,9 @@ struct UnknownDimensionMaterial {
   static constexpr const char* doc = "Test kind with a misspelt dimension.";
   static constexpr std::array<talus_parameter, 3> parameters = {
       talus::sdk::required_parameter("density", "Mass density in the reference configuration", "density",
-                                     0.0),
-      talus::sdk::required_parameter("bulk_modulus", "Bulk modulus K", "stres", 0.0),  // the defect
-      talus::sdk::required_parameter("shear_modulus", "Shear modulus G", "stress", 0.0)};
+                                     {0.0}),
+      talus::sdk::required_parameter("bulk_modulus", "Bulk modulus K", "stres", {0.0}),  // the defect
+      talus::sdk::required_parameter("shear_modulus", "Shear modulus G", "stress", {0.0})};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 1> keywords = {
       talus::sdk::keyword("*MAT_TEST_UNKNOWN_DIMENSION", talus_test::linear_card_fields)};

@@ -37,21 +37,21 @@ constexpr std::array<talus_card_field, 14> rigid_card_fields = {
     field(2, 10, nullptr) /* A3 */};
 
 constexpr std::array<talus_parameter, 6> rigid_parameters = {
-    required_parameter("density", "Mass density of the rigid part's elements", "density", 0.0, no_upper_bound,
-                       TALUS_PARAMETER_FITTABLE),
+    required_parameter("density", "Mass density of the rigid part's elements", "density",
+                       {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
     required_parameter("E", "Young's modulus, for contact stiffness and the rigid elements' time step",
-                       "stress", 0.0, no_upper_bound),
+                       "stress", {0.0, no_upper_bound}),
     parameter("nu", "Poisson's ratio, for contact stiffness and the rigid elements' time step", "-", 0.0,
-              -0.999, 0.4999),
-    parameter("CMO", "Constraint mode: 0 no constraint, 1 CON1 and CON2 in global axes", "-", 0.0, -1.0, 1.0,
-              TALUS_PARAMETER_INTEGER),
+              {-0.999, 0.4999}),
+    parameter("CMO", "Constraint mode: 0 no constraint, 1 CON1 and CON2 in global axes", "-", 0.0,
+              {-1.0, 1.0}, TALUS_PARAMETER_INTEGER),
     parameter("CON1", "Translational constraint (CMO = 1): 0 free, 1 x, 2 y, 3 z, 4 x+y, 5 y+z, 6 z+x, 7 all",
-              "-", 0.0, 0.0, 7.0, TALUS_PARAMETER_INTEGER),
+              "-", 0.0, {0.0, 7.0}, TALUS_PARAMETER_INTEGER),
     parameter(
         "CON2",
         "Rotational constraint about global axes (CMO = 1): 0 free, 1 x, 2 y, 3 z, 4 x+y, 5 y+z, 6 z+x, "
         "7 all",
-        "-", 0.0, 0.0, 7.0, TALUS_PARAMETER_INTEGER)};
+        "-", 0.0, {0.0, 7.0}, TALUS_PARAMETER_INTEGER)};
 
 constexpr std::array<talus_keyword_binding, 2> rigid_keywords = {keyword("*MAT_RIGID", rigid_card_fields),
                                                                  keyword("*MAT_020", rigid_card_fields)};

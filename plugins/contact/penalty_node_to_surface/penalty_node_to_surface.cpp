@@ -25,21 +25,21 @@ constexpr double unbounded = talus::sdk::no_upper_bound;
 enum Parameter { fs, fd, dc, vc, vdc, sfs, sfm, fsf, soft, sofscl, slsfac, n_parameters };
 
 constexpr std::array<talus_parameter, n_parameters> penalty_parameters = {
-    parameter("FS", "static friction coefficient", "-", 0.0, 0.0, unbounded),
-    parameter("FD", "dynamic friction coefficient", "-", 0.0, 0.0, unbounded),
-    parameter("DC", "exponential decay of friction from FS to FD with sliding speed", "time/length", 0.0, 0.0,
-              unbounded),
+    parameter("FS", "static friction coefficient", "-", 0.0, {0.0, unbounded}),
+    parameter("FD", "dynamic friction coefficient", "-", 0.0, {0.0, unbounded}),
+    parameter("DC", "exponential decay of friction from FS to FD with sliding speed", "time/length", 0.0,
+              {0.0, unbounded}),
     parameter("VC", "cap of the friction force per unit area of the master segment (0: none)", "stress", 0.0,
-              0.0, unbounded),
-    parameter("VDC", "normal viscous damping in percent of critical", "-", 0.0, 0.0, 100.0),
-    parameter("SFS", "scale of the slave side's penalty stiffness", "-", 1.0, 0.0, unbounded),
-    parameter("SFM", "scale of the master side's penalty stiffness", "-", 1.0, 0.0, unbounded),
-    parameter("FSF", "scale of the friction coefficients", "-", 1.0, 0.0, unbounded),
+              {0.0, unbounded}),
+    parameter("VDC", "normal viscous damping in percent of critical", "-", 0.0, {0.0, 100.0}),
+    parameter("SFS", "scale of the slave side's penalty stiffness", "-", 1.0, {0.0, unbounded}),
+    parameter("SFM", "scale of the master side's penalty stiffness", "-", 1.0, {0.0, unbounded}),
+    parameter("FSF", "scale of the friction coefficients", "-", 1.0, {0.0, unbounded}),
     parameter("SOFT", "0: standard penalty; 1: soft constraint (stiffness from the masses and time step)",
-              "-", 0.0, 0.0, 1.0, TALUS_PARAMETER_INTEGER),
-    parameter("SOFSCL", "scale of the soft-constraint stiffness (SOFT = 1)", "-", 0.1, 0.0, unbounded),
+              "-", 0.0, {0.0, 1.0}, TALUS_PARAMETER_INTEGER),
+    parameter("SOFSCL", "scale of the soft-constraint stiffness (SOFT = 1)", "-", 0.1, {0.0, unbounded}),
     parameter("SLSFAC", "penalty scale (LS-DYNA *CONTROL_CONTACT SLSFAC, not read from the deck)", "-", 0.1,
-              0.0, unbounded, TALUS_PARAMETER_CONTACT_PENALTY_SCALE),
+              {0.0, unbounded}, TALUS_PARAMETER_CONTACT_PENALTY_SCALE),
 };
 
 constexpr std::array<talus_state_variable, 3> tangential_state = {

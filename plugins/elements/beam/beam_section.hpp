@@ -29,18 +29,18 @@ using talus::sdk::parameter;
 // kind does with them is in its doc string and the README).
 constexpr talus_parameter head_parameters[n_head] = {
     parameter("SHRF", "Shear factor (read; not used by the resultant beam or the truss)", "-", 1.0,
-              no_lower_bound, no_upper_bound),
+              {no_lower_bound, no_upper_bound}),
     parameter("QR",
               "Quadrature rule or integration rule id (read; not used: no integration through the section)",
-              "-", 2.0, no_lower_bound, no_upper_bound),
+              "-", 2.0, {no_lower_bound, no_upper_bound}),
     parameter("CST", "Cross-section type (read; not used: the section is given by its properties)", "-", 0.0,
-              0.0, 2.0, TALUS_PARAMETER_INTEGER),
+              {0.0, 2.0}, TALUS_PARAMETER_INTEGER),
     parameter("SCOOR", "Coordinate update option (read; the frame always follows the nodal triads)", "-", 0.0,
-              -13.0, 13.0),
+              {-13.0, 13.0}),
     parameter("NSM", "Non-structural mass per unit length, lumped half to each end node", "mass/length", 0.0,
-              0.0, no_upper_bound),
-    parameter("NAUPD", "Advection option of the orientation node (read; not used)", "-", 0.0, no_lower_bound,
-              no_upper_bound)};
+              {0.0, no_upper_bound}),
+    parameter("NAUPD", "Advection option of the orientation node (read; not used)", "-", 0.0,
+              {no_lower_bound, no_upper_bound})};
 
 /// Binding of card 1: SECID, ELFORM (read by the core), then the head parameters.
 constexpr talus_card_field head_fields[8] = {

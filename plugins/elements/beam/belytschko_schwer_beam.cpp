@@ -273,16 +273,17 @@ constexpr std::array<talus_parameter, n_beam_section> beam_section_parameters = 
     head_parameters[3],
     head_parameters[4],
     head_parameters[5],
-    required_parameter("A", "Cross-sectional area", "area", 0.0, no_upper_bound),
-    required_parameter("ISS", "Area moment of inertia about the local s axis", "length^4", 0.0,
-                       no_upper_bound),
-    required_parameter("ITT", "Area moment of inertia about the local t axis", "length^4", 0.0,
-                       no_upper_bound),
+    required_parameter("A", "Cross-sectional area", "area", {0.0, no_upper_bound}),
+    required_parameter("ISS", "Area moment of inertia about the local s axis", "length^4",
+                       {0.0, no_upper_bound}),
+    required_parameter("ITT", "Area moment of inertia about the local t axis", "length^4",
+                       {0.0, no_upper_bound}),
     parameter("J", "Torsional constant; blank or 0: ISS + ITT (exact for a circular section)", "length^4",
-              0.0, 0.0, no_upper_bound),
+              0.0, {0.0, no_upper_bound}),
     parameter("SA", "Shear area; blank or 0: no transverse shear deformation (Euler-Bernoulli)", "area", 0.0,
-              0.0, no_upper_bound),
-    parameter("IST", "Product of inertia: only 0 (principal axes) is supported", "length^4", 0.0, 0.0, 0.0)};
+              {0.0, no_upper_bound}),
+    parameter("IST", "Product of inertia: only 0 (principal axes) is supported", "length^4", 0.0,
+              {0.0, 0.0})};
 
 constexpr std::array<talus_card_field, 14> beam_section_fields = {
     head_fields[0],      head_fields[1],    head_fields[2],     head_fields[3],     head_fields[4],

@@ -266,15 +266,15 @@ constexpr std::array<talus_parameter, n_truss_section> truss_section_parameters 
     head_parameters[3],
     head_parameters[4],
     head_parameters[5],
-    required_parameter("A", "Cross-sectional area in the reference configuration", "area", 0.0,
-                       no_upper_bound),
+    required_parameter("A", "Cross-sectional area in the reference configuration", "area",
+                       {0.0, no_upper_bound}),
     parameter("RAMPT", "Ramp time of an initial stress: not supported yet, must be 0 (blank)", "time", 0.0,
-              0.0, 0.0),
-    parameter("STRESS", "Initial stress: not supported yet, must be 0 (blank)", "stress", 0.0, 0.0, 0.0),
+              {0.0, 0.0}),
+    parameter("STRESS", "Initial stress: not supported yet, must be 0 (blank)", "stress", 0.0, {0.0, 0.0}),
     parameter("TONLY",
               "Talus extension (card 2, field 4, blank in LS-DYNA decks): 1 makes the truss a cable that "
               "carries tension only; 0 a truss",
-              "-", 0.0, 0.0, 1.0, TALUS_PARAMETER_INTEGER)};
+              "-", 0.0, {0.0, 1.0}, TALUS_PARAMETER_INTEGER)};
 
 constexpr std::array<talus_card_field, 12> truss_section_fields = {
     head_fields[0],    head_fields[1],        head_fields[2],         head_fields[3],

@@ -40,19 +40,19 @@ constexpr std::array<talus_parameter, n_section_parameters> section_parameters =
     parameter("DRO",
               "Displacement/rotation option: 0 translational spring or damper; torsional (1) is not "
               "supported",
-              "-", 0.0, 0.0, 0.0, TALUS_PARAMETER_INTEGER),
-    parameter("KD", "Dynamic magnification factor; not supported, must be 0 (blank)", "-", 0.0, 0.0, 0.0),
+              "-", 0.0, {0.0, 0.0}, TALUS_PARAMETER_INTEGER),
+    parameter("KD", "Dynamic magnification factor; not supported, must be 0 (blank)", "-", 0.0, {0.0, 0.0}),
     parameter("V0", "Test velocity of the dynamic magnification; not supported, must be 0 (blank)",
-              "velocity", 0.0, 0.0, 0.0),
-    parameter("CL", "Clearance; not supported, must be 0 (blank)", "length", 0.0, 0.0, 0.0),
+              "velocity", 0.0, {0.0, 0.0}),
+    parameter("CL", "Clearance; not supported, must be 0 (blank)", "length", 0.0, {0.0, 0.0}),
     parameter("FD",
               "Failure deflection: the element is deleted when its elongation reaches FD (> 0, tension) or "
               "falls to FD (< 0, compression); 0 none",
-              "length", 0.0, no_lower_bound, no_upper_bound),
+              "length", 0.0, {no_lower_bound, no_upper_bound}),
     parameter("CDL", "Compressive deflection limit (a stop); not supported, must be 0 (blank)", "length", 0.0,
-              0.0, 0.0),
+              {0.0, 0.0}),
     parameter("TDL", "Tensile deflection limit (a stop); not supported, must be 0 (blank)", "length", 0.0,
-              0.0, 0.0)};
+              {0.0, 0.0})};
 
 constexpr std::array<talus_card_field, 8> section_fields = {
     // Card 1: SECID DRO KD V0 CL FD; card 2: CDL TDL.
@@ -255,7 +255,8 @@ constexpr std::array<talus_element_kind, 1> element_kinds = {talus_element_kind{
     static_cast<uint32_t>(section_fields.size()),
     n_element_data,
     /* integration_points: always one */ nullptr,
-    /* no nodal fields */ 0, nullptr}};
+    /* no nodal fields */ 0,
+    nullptr}};
 
 constexpr talus_element_factory element_factory = {sizeof(talus_element_factory), element_kinds.data(),
                                                    element_kinds.size()};

@@ -398,24 +398,24 @@ using talus::sdk::state_variable;
 constexpr double unbounded = talus::sdk::no_upper_bound;
 constexpr std::array<talus_parameter, n_section_parameters> section_parameters = {
     parameter("shear_factor", "SHRF: transverse shear correction factor (0 or blank: 1; 5/6 is usual)", "-",
-              1.0, 0.0, unbounded),
+              1.0, {0.0, unbounded}),
     parameter("integration_points", "NIP: integration points through the thickness, 1 to 10 (0: 2)", "-", 2.0,
-              0.0, 10.0, TALUS_PARAMETER_INTEGER),
+              {0.0, 10.0}, TALUS_PARAMETER_INTEGER),
     parameter("quadrature_rule",
               "QR: 0 Gauss-Legendre, 1 trapezoidal with points on both surfaces (user rules, QR < 0, "
               "are not supported)",
-              "-", 0.0, 0.0, 1.0, TALUS_PARAMETER_INTEGER),
+              "-", 0.0, {0.0, 1.0}, TALUS_PARAMETER_INTEGER),
     parameter("composite", "ICOMP: only 0 (layered composites with ply angles, ICOMP = 1, are not supported)",
-              "-", 0.0, 0.0, 0.0, TALUS_PARAMETER_INTEGER),
-    parameter("thickness_1", "T1: shell thickness at node 1", "length", 0.0, 0.0, unbounded),
-    parameter("thickness_2", "T2: shell thickness at node 2 (0: T1)", "length", 0.0, 0.0, unbounded),
-    parameter("thickness_3", "T3: shell thickness at node 3 (0: T1)", "length", 0.0, 0.0, unbounded),
-    parameter("thickness_4", "T4: shell thickness at node 4 (0: T1)", "length", 0.0, 0.0, unbounded),
+              "-", 0.0, {0.0, 0.0}, TALUS_PARAMETER_INTEGER),
+    parameter("thickness_1", "T1: shell thickness at node 1", "length", 0.0, {0.0, unbounded}),
+    parameter("thickness_2", "T2: shell thickness at node 2 (0: T1)", "length", 0.0, {0.0, unbounded}),
+    parameter("thickness_3", "T3: shell thickness at node 3 (0: T1)", "length", 0.0, {0.0, unbounded}),
+    parameter("thickness_4", "T4: shell thickness at node 4 (0: T1)", "length", 0.0, {0.0, unbounded}),
     parameter("reference_surface",
               "NLOC: only 0, the mid-surface (offset reference surfaces, NLOC != 0, are not supported)", "-",
-              0.0, 0.0, 0.0),
+              0.0, {0.0, 0.0}),
     parameter("area_mass", "MAREA: non-structural mass per unit area, lumped with the element's", "mass/area",
-              0.0, 0.0, unbounded)};
+              0.0, {0.0, unbounded})};
 
 // *SECTION_SHELL card 1: SECID ELFORM SHRF NIP PROPT QR/IRID ICOMP SETYP; card 2: T1 T2 T3 T4
 // NLOC MAREA IDOF EDGSET (LS-DYNA keyword manual, vol. I). PROPT (print option), SETYP (2D solid

@@ -34,15 +34,15 @@ struct BendingMoment {
   static constexpr std::array<talus_parameter, 4> parameters = {
       parameter("bone",
                 "0 femur (382 +- 103 N m), 1 tibia (291 +- 69), 2 knee (134 +- 7): Kerrigan et al. 2003", "-",
-                1, 0, 2, TALUS_PARAMETER_INTEGER),
+                1, {0, 2}, TALUS_PARAMETER_INTEGER),
       parameter("failure_moment", "failure moment replacing the bone's mean (0: the bone's)", "moment", 0.0,
-                0.0),
+                {0.0}),
       parameter("failure_sd",
                 "standard deviation of the failure moment (0: the bone's; with failure_moment "
                 "given and this 0, no risk)",
-                "moment", 0.0, 0.0),
+                "moment", 0.0, {0.0}),
       parameter("axial_component", "the moment component about the bone's axis, left out: 0 x, 1 y, 2 z", "-",
-                2, 0, 2, TALUS_PARAMETER_INTEGER)};
+                2, {0, 2}, TALUS_PARAMETER_INTEGER)};
   static constexpr std::array<talus_channel_role, 1> roles = {
       channel_role("bone.mid.moment", "section moment at mid-femur, mid-tibia or the knee (x, y, z)",
                    "moment", "N*m", 3, 600, "mx,my,mz")};

@@ -34,12 +34,12 @@ struct HeadImpact {
       "along the vehicle's front contour (points x1,z1 ... on the ground first) to the head contact point";
   static constexpr const char* time_unit = "ms";
   static constexpr std::array<talus_parameter, 4 + 2 * max_points> parameters = {
-      parameter("contact_threshold", "contact force the head contact starts above", "force", 0.0, 0.0),
-      required_parameter("n_points", "number of contour points given (2 to 10)", "-", 2, max_points,
+      parameter("contact_threshold", "contact force the head contact starts above", "force", 0.0, {0.0}),
+      required_parameter("n_points", "number of contour points given (2 to 10)", "-", {2, max_points},
                          TALUS_PARAMETER_INTEGER),
       parameter("longitudinal_component", "the vehicle's longitudinal axis in the channels: 0 x, 1 y, 2 z",
-                "-", 0, 0, 2, TALUS_PARAMETER_INTEGER),
-      parameter("vertical_component", "the vertical axis in the channels: 0 x, 1 y, 2 z", "-", 2, 0, 2,
+                "-", 0, {0, 2}, TALUS_PARAMETER_INTEGER),
+      parameter("vertical_component", "the vertical axis in the channels: 0 x, 1 y, 2 z", "-", 2, {0, 2},
                 TALUS_PARAMETER_INTEGER),
       parameter("x1", "contour point 1 (on the ground), longitudinal", "length", 0.0),
       parameter("z1", "contour point 1 (on the ground), vertical", "length", 0.0),

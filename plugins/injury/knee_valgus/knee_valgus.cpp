@@ -28,9 +28,9 @@ struct KneeValgus {
       "shear displacement against the EEVC WG17 limits 15 deg and 6 mm";
   static constexpr const char* time_unit = "ms";
   static constexpr std::array<talus_parameter, 3> parameters = {
-      parameter("angle_limit", "bending angle limit (EEVC WG17: 15 deg)", "angle", 15.0, 1e-9),
-      parameter("shear_limit", "shear displacement limit (EEVC WG17: 6 mm)", "length", 6.0, 1e-9),
-      parameter("coronal_normal", "axis normal to the coronal plane: 0 x, 1 y, 2 z", "-", 0, 0, 2,
+      parameter("angle_limit", "bending angle limit (EEVC WG17: 15 deg)", "angle", 15.0, {1e-9}),
+      parameter("shear_limit", "shear displacement limit (EEVC WG17: 6 mm)", "length", 6.0, {1e-9}),
+      parameter("coronal_normal", "axis normal to the coronal plane: 0 x, 1 y, 2 z", "-", 0, {0, 2},
                 TALUS_PARAMETER_INTEGER)};
   static constexpr std::array<talus_channel_role, 5> roles = {
       channel_role("knee.valgus_angle", "knee valgus (lateral bending) angle", "angle", "deg", 1, 180,

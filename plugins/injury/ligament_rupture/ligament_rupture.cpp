@@ -23,9 +23,9 @@ struct LigamentRupture {
       "MCL, Quapp and Weiss 1998), and the joint angle at rupture";
   static constexpr const char* time_unit = "ms";
   static constexpr std::array<talus_parameter, 2> parameters = {
-      required_parameter("initial_length", "the ligament's initial length l0", "length", 1e-9),
+      required_parameter("initial_length", "the ligament's initial length l0", "length", {1e-9}),
       parameter("failure_strain", "engineering strain at rupture (MCL about 0.17; models 0.15-0.35)", "-",
-                0.17, 1e-9)};
+                0.17, {1e-9})};
   static constexpr std::array<talus_channel_role, 2> roles = {
       channel_role("ligament.elongation", "elongation l - l0 of the ligament (e.g. an MCL node pair)",
                    "length", "mm", 1, 0, "elongation"),

@@ -28,8 +28,8 @@ struct PeakAcceleration {
       "Peak resultant acceleration and the clip level exceeded for a cumulative and for a continuous "
       "clip_duration (the 3 ms clip), in g";
   static constexpr const char* time_unit = "ms";
-  static constexpr std::array<talus_parameter, 1> parameters = {
-      parameter("clip_duration", "duration of the clip (3 ms in FMVSS 208 and ECE R94)", "time", 3.0, 1e-6)};
+  static constexpr std::array<talus_parameter, 1> parameters = {parameter(
+      "clip_duration", "duration of the clip (3 ms in FMVSS 208 and ECE R94)", "time", 3.0, {1e-6})};
   static constexpr std::array<talus_channel_role, 1> roles = {channel_role(
       "segment.acc", "linear acceleration of the segment (x, y, z), e.g. the head CG or the chest",
       "acceleration", "g", 3, 1000, "ax,ay,az")};

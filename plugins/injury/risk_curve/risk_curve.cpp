@@ -26,12 +26,12 @@ struct RiskCurve {
       required_parameter("family",
                          "0 logistic 1/(1+exp(-(c0+c1 x))), 1 Weibull 1-exp(-(x/c0)^c1), 2 lognormal "
                          "Phi((ln x - c0)/c1)",
-                         "-", 0, 2, TALUS_PARAMETER_INTEGER),
+                         "-", {0, 2}, TALUS_PARAMETER_INTEGER),
       required_parameter("c0", "first coefficient: logistic intercept, Weibull scale, lognormal mean of ln x",
                          "-"),
       required_parameter("c1", "second coefficient: logistic slope, Weibull shape, lognormal sd of ln x",
                          "-"),
-      parameter("statistic", "0: the largest value; 1: the largest absolute value", "-", 0, 0, 1,
+      parameter("statistic", "0: the largest value; 1: the largest absolute value", "-", 0, {0, 1},
                 TALUS_PARAMETER_INTEGER)};
   static constexpr std::array<talus_channel_role, 1> roles = {
       channel_role("value", "the channel the curve is a function of (HIC, a moment, an angle, a strain ...)",

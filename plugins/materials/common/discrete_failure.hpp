@@ -16,7 +16,7 @@ constexpr talus_parameter failure_force_parameter() {
       "FFAIL",
       "Force at failure (a Talus field): > 0 in tension, < 0 in compression, 0 none; "
       "the element is then deleted",
-      "force", 0.0, talus::sdk::no_lower_bound, talus::sdk::no_upper_bound, TALUS_PARAMETER_FITTABLE);
+      "force", 0.0, {talus::sdk::no_lower_bound, talus::sdk::no_upper_bound}, TALUS_PARAMETER_FITTABLE);
 }
 
 /// Flags point i failed when `force` has reached the limit, with the reason in the message.

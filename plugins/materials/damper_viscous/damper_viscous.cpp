@@ -14,8 +14,8 @@ struct DamperViscous {
   static constexpr const char* name = "damper_viscous";
   static constexpr const char* doc = "Linear viscous damper (LS-DYNA *MAT_S02): F = DC d(delta)/dt.";
   static constexpr std::array<talus_parameter, 1> parameters = {
-      talus::sdk::required_parameter("DC", "Damping constant: force per unit elongation rate", "damping", 0.0,
-                                     talus::sdk::no_upper_bound, TALUS_PARAMETER_FITTABLE)};
+      talus::sdk::required_parameter("DC", "Damping constant: force per unit elongation rate", "damping",
+                                     {0.0, talus::sdk::no_upper_bound}, TALUS_PARAMETER_FITTABLE)};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 2> keywords = {
       keyword("*MAT_DAMPER_VISCOUS", card_fields), keyword("*MAT_S02", card_fields)};

@@ -25,11 +25,11 @@ struct Elastic {
       "frame (Jaumann rate, Hughes-Winget rotation).";
   enum Parameter { density = 0, youngs_modulus = 1, poisson_ratio = 2 };
   static constexpr std::array<talus_parameter, 3> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         talus::sdk::no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      required_parameter("E", "Young's modulus", "stress", 0.0, talus::sdk::no_upper_bound,
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, talus::sdk::no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      required_parameter("E", "Young's modulus", "stress", {0.0, talus::sdk::no_upper_bound},
                          TALUS_PARAMETER_FITTABLE),
-      parameter("nu", "Poisson's ratio", "-", 0.0, -0.999, 0.4999, TALUS_PARAMETER_FITTABLE)};
+      parameter("nu", "Poisson's ratio", "-", 0.0, {-0.999, 0.4999}, TALUS_PARAMETER_FITTABLE)};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 2> keywords = {
       keyword("*MAT_ELASTIC", elastic_card_fields), keyword("*MAT_001", elastic_card_fields)};

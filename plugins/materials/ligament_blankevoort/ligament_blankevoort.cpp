@@ -55,16 +55,16 @@ struct LigamentBlankevoort {
   static constexpr uint32_t fit = TALUS_PARAMETER_FITTABLE;
   static constexpr std::array<talus_parameter, n_parameters> parameters = {
       talus::sdk::required_parameter("K", "Stiffness of the linear region, force per unit strain", "force",
-                                     0.0, no_upper_bound, fit),
+                                     {0.0, no_upper_bound}, fit),
       parameter("EPSL", "Strain parameter of the toe: the toe is quadratic up to 2 EPSL (Blankevoort: 0.03)",
-                "-", 0.03, 0.0, no_upper_bound, fit),
+                "-", 0.03, {0.0, no_upper_bound}, fit),
       parameter("EPSR", "Reference strain: the ligament's strain at t = 0, L0 = L / (1 + EPSR)", "-", 0.0,
-                -0.99, no_upper_bound, fit),
+                {-0.99, no_upper_bound}, fit),
       parameter("LREF", "Length at t = 0 of the ligament; 0: the element's initial length", "length", 0.0,
-                0.0, no_upper_bound),
-      parameter("FAILS", "Strain (from the slack length) at rupture; 0 none", "-", 0.0, 0.0, no_upper_bound,
+                {0.0, no_upper_bound}),
+      parameter("FAILS", "Strain (from the slack length) at rupture; 0 none", "-", 0.0, {0.0, no_upper_bound},
                 fit),
-      parameter("FFAIL", "Force at rupture; 0 none", "force", 0.0, 0.0, no_upper_bound, fit)};
+      parameter("FFAIL", "Force at rupture; 0 none", "force", 0.0, {0.0, no_upper_bound}, fit)};
   static constexpr std::array<talus_state_variable, n_state> state_variables = {
       talus::sdk::state_variable("ligament_strain", "Strain of the ligament from its slack length", "-", 0.0,
                                  TALUS_STATE_OUTPUT),

@@ -49,15 +49,15 @@ struct LigamentCurve {
           "LCD",
           "Load curve of the ligament's force against its elongation from the slack "
           "length (toe region included)",
-          "curve", 1.0, no_upper_bound, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
+          "curve", {1.0, no_upper_bound}, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
       parameter("LREF", "Reference length of PRESTR and FAILS; 0: the element's initial length", "length",
-                0.0, 0.0, no_upper_bound),
+                0.0, {0.0, no_upper_bound}),
       parameter("PRESTR", "Pre-strain at t = 0, relative to the reference length (e.g. 0.033 for 3.3 %)", "-",
-                0.0, -1.0, no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      parameter("FAILE", "Elongation of the ligament at rupture; 0 none", "length", 0.0, 0.0, no_upper_bound,
-                TALUS_PARAMETER_FITTABLE),
+                0.0, {-1.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      parameter("FAILE", "Elongation of the ligament at rupture; 0 none", "length", 0.0,
+                {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
       parameter("FAILS", "Strain of the ligament at rupture, relative to the reference length; 0 none", "-",
-                0.0, 0.0, no_upper_bound, TALUS_PARAMETER_FITTABLE)};
+                0.0, {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE)};
   static constexpr std::array<talus_state_variable, n_state> state_variables = {
       talus::sdk::state_variable("ligament_elongation", "Elongation of the ligament from its slack length e",
                                  "length", 0.0, TALUS_STATE_OUTPUT),

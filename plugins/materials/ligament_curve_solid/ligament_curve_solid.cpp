@@ -63,27 +63,27 @@ struct LigamentCurveSolid {
   };
   static constexpr uint32_t fit = TALUS_PARAMETER_FITTABLE;
   static constexpr std::array<talus_parameter, n_parameters> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         no_upper_bound, fit),
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, no_upper_bound}, fit),
       required_parameter("C1", "Matrix coefficient: W_matrix = C1 (I1~ - 3), shear modulus 2 C1", "stress",
-                         0.0, no_upper_bound, fit),
-      required_parameter("bulk_modulus", "Bulk modulus K of the volumetric term K/2 (ln J)^2", "stress", 0.0,
-                         no_upper_bound, fit),
+                         {0.0, no_upper_bound}, fit),
+      required_parameter("bulk_modulus", "Bulk modulus K of the volumetric term K/2 (ln J)^2", "stress",
+                         {0.0, no_upper_bound}, fit),
       required_parameter("LCD",
                          "Load curve of the ligament's force against its elongation from the slack length "
                          "(toe region included)",
-                         "curve", 1.0, no_upper_bound, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
+                         "curve", {1.0, no_upper_bound}, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
       required_parameter("AREA", "Cross-section area of the ligament the curve is for (reference frame)",
-                         "area", 0.0, no_upper_bound, fit),
+                         "area", {0.0, no_upper_bound}, fit),
       required_parameter("LREF", "Reference length of the ligament the curve is for (its slack length)",
-                         "length", 0.0, no_upper_bound, fit),
+                         "length", {0.0, no_upper_bound}, fit),
       parameter("PRESTR", "Fibre pre-strain at F = I, relative to LREF (e.g. 0.033 for 3.3 %)", "-", 0.0,
-                -1.0, no_upper_bound, fit),
+                {-1.0, no_upper_bound}, fit),
       talus::fibre::direction_parameters()[0],
       talus::fibre::direction_parameters()[1],
       talus::fibre::direction_parameters()[2],
-      parameter("FAILS", "Fibre strain e / LREF at rupture; 0 none", "-", 0.0, 0.0, no_upper_bound, fit),
-      parameter("FFAIL", "Fibre force f(e) at rupture; 0 none", "force", 0.0, 0.0, no_upper_bound, fit)};
+      parameter("FAILS", "Fibre strain e / LREF at rupture; 0 none", "-", 0.0, {0.0, no_upper_bound}, fit),
+      parameter("FFAIL", "Fibre force f(e) at rupture; 0 none", "force", 0.0, {0.0, no_upper_bound}, fit)};
   enum State { fibre_stretch_state = 0, failed_state, fibre_force_state, n_state };
   static constexpr std::array<talus_state_variable, n_state> state_variables = {
       talus::sdk::state_variable("fibre_stretch", "Fibre stretch |F a0| (not the deviatoric one)", "-", 1.0,

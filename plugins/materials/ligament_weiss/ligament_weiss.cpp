@@ -66,26 +66,26 @@ struct LigamentWeiss {
   };
   static constexpr uint32_t fit = TALUS_PARAMETER_FITTABLE;
   static constexpr std::array<talus_parameter, 11> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         talus::sdk::no_upper_bound, fit),
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, talus::sdk::no_upper_bound}, fit),
       required_parameter("C1", "Matrix coefficient: W_matrix = C1 (I1~ - 3), shear modulus 2 C1", "stress",
-                         0.0, talus::sdk::no_upper_bound, fit),
-      required_parameter("C3", "Scale of the exponential toe-region fibre stress", "stress", 0.0,
-                         talus::sdk::no_upper_bound, fit),
-      required_parameter("C4", "Rate of the exponential toe region (per unit fibre stretch)", "-", 0.0,
-                         talus::sdk::no_upper_bound, fit),
-      required_parameter("C5", "Modulus of the linear fibre region", "stress", 0.0,
-                         talus::sdk::no_upper_bound, fit),
+                         {0.0, talus::sdk::no_upper_bound}, fit),
+      required_parameter("C3", "Scale of the exponential toe-region fibre stress", "stress",
+                         {0.0, talus::sdk::no_upper_bound}, fit),
+      required_parameter("C4", "Rate of the exponential toe region (per unit fibre stretch)", "-",
+                         {0.0, talus::sdk::no_upper_bound}, fit),
+      required_parameter("C5", "Modulus of the linear fibre region", "stress",
+                         {0.0, talus::sdk::no_upper_bound}, fit),
       required_parameter("lambda_star",
-                         "Fibre stretch where the toe region ends and the linear region starts", "-", 1.0,
-                         talus::sdk::no_upper_bound, fit),
-      required_parameter("bulk_modulus", "Bulk modulus K of the volumetric term K/2 (ln J)^2", "stress", 0.0,
-                         talus::sdk::no_upper_bound, fit),
+                         "Fibre stretch where the toe region ends and the linear region starts", "-",
+                         {1.0, talus::sdk::no_upper_bound}, fit),
+      required_parameter("bulk_modulus", "Bulk modulus K of the volumetric term K/2 (ln J)^2", "stress",
+                         {0.0, talus::sdk::no_upper_bound}, fit),
       talus::fibre::direction_parameters()[0],
       talus::fibre::direction_parameters()[1],
       talus::fibre::direction_parameters()[2],
       talus::sdk::parameter("failure_stretch", "Fibre stretch |F a0| at which the point fails; 0: never", "-",
-                            0.0, 0.0, talus::sdk::no_upper_bound, fit)};
+                            0.0, {0.0, talus::sdk::no_upper_bound}, fit)};
   enum State { fibre_stretch_state = 0, failed_state = 1 };
   static constexpr std::array<talus_state_variable, 2> state_variables = {
       talus::sdk::state_variable("fibre_stretch", "Fibre stretch |F a0| (not the deviatoric one)", "-", 1.0,

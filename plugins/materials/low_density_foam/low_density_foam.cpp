@@ -65,47 +65,48 @@ struct LowDensityFoam {
   };
   enum State { largest_compression = 0, torn, n_state };
   static constexpr std::array<talus_parameter, n_parameters> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      required_parameter("E", "Young's modulus in tension", "stress", 0.0, no_upper_bound,
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      required_parameter("E", "Young's modulus in tension", "stress", {0.0, no_upper_bound},
                          TALUS_PARAMETER_FITTABLE),
       required_parameter("LCID",
                          "Load curve of nominal stress against strain in compression (both positive), "
                          "through (0, 0)",
-                         "curve", 1.0, no_upper_bound, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
+                         "curve", {1.0, no_upper_bound}, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
       parameter("TC",
                 "Tension cut-off: the largest nominal stress in tension; 0 means none (LS-DYNA's default "
                 "1e20)",
-                "stress", 1e20, 0.0, no_upper_bound, TALUS_PARAMETER_FITTABLE),
+                "stress", 1e20, {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
       parameter("HU", "Hysteretic unloading factor: 1 unloads along the loading curve (no dissipation)", "-",
-                1.0, 0.0, 1.0, TALUS_PARAMETER_FITTABLE),
+                1.0, {0.0, 1.0}, TALUS_PARAMETER_FITTABLE),
       parameter("BETA",
                 "Decay constant of the hysteresis (creep in unloading); not supported, must be 0 (blank)",
-                "1/time", 0.0, 0.0, 0.0),
-      parameter("DAMP", "Viscous damping coefficient; not supported, must be 0 (blank)", "-", 0.0, 0.0, 0.0),
+                "1/time", 0.0, {0.0, 0.0}),
+      parameter("DAMP", "Viscous damping coefficient; not supported, must be 0 (blank)", "-", 0.0,
+                {0.0, 0.0}),
       parameter("SHAPE",
                 "Shape factor of unloading, > 0: below 1 less dissipation, above 1 more (used when HU < 1)",
-                "-", 1.0, 0.0, no_upper_bound, TALUS_PARAMETER_FITTABLE),
+                "-", 1.0, {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
       parameter("FAIL",
                 "Past the tension cut-off: 0 the tensile stress stays at TC, 1 it is reset to zero (for "
                 "good: the point is torn)",
-                "-", 0.0, 0.0, 1.0, TALUS_PARAMETER_INTEGER),
+                "-", 0.0, {0.0, 1.0}, TALUS_PARAMETER_INTEGER),
       parameter("BVFLAG",
                 "Bulk viscosity flag (0 off, 1 on); read only: the hex8 element applies its bulk "
                 "viscosity (*CONTROL_BULK_VISCOSITY) whatever the flag",
-                "-", 0.0, 0.0, 1.0, TALUS_PARAMETER_INTEGER),
+                "-", 0.0, {0.0, 1.0}, TALUS_PARAMETER_INTEGER),
       parameter("ED",
                 "Young's relaxation modulus of the optional rate effect; not supported, must be 0 "
                 "(blank)",
-                "stress", 0.0, 0.0, 0.0),
+                "stress", 0.0, {0.0, 0.0}),
       parameter("BETA1", "Decay constant of the optional rate effect; not supported, must be 0 (blank)",
-                "1/time", 0.0, 0.0, 0.0),
+                "1/time", 0.0, {0.0, 0.0}),
       parameter("KCON",
                 "Stiffness coefficient for contact; stored for the contact code, no effect on the "
                 "material (0: the largest slope of LCID)",
-                "stress", 0.0, 0.0, no_upper_bound),
+                "stress", 0.0, {0.0, no_upper_bound}),
       parameter("REF", "Reference geometry from *INITIAL_FOAM_REFERENCE_GEOMETRY; not supported, must be 0",
-                "-", 0.0, 0.0, 0.0, TALUS_PARAMETER_INTEGER)};
+                "-", 0.0, {0.0, 0.0}, TALUS_PARAMETER_INTEGER)};
   static constexpr std::array<talus_state_variable, n_state> state_variables = {
       talus::sdk::state_variable("largest_compression",
                                  "Largest compressive elongation 1 - lambda reached in any direction", "-",

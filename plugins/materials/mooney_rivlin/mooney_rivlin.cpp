@@ -66,26 +66,26 @@ struct MooneyRivlin {
     fit_curve
   };
   static constexpr std::array<talus_parameter, 9> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      required_parameter("nu", "Poisson's ratio; 0.49 to 0.49999 for rubber and tissue", "-", 0.0, 0.49999,
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      required_parameter("nu", "Poisson's ratio; 0.49 to 0.49999 for rubber and tissue", "-", {0.0, 0.49999},
                          TALUS_PARAMETER_FITTABLE),
       required_parameter("A", "Mooney-Rivlin constant A (C10) of the first invariant", "stress",
-                         no_lower_bound, no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      parameter("B", "Mooney-Rivlin constant B (C01) of the second invariant", "stress", 0.0, no_lower_bound,
-                no_upper_bound, TALUS_PARAMETER_FITTABLE),
+                         {no_lower_bound, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      parameter("B", "Mooney-Rivlin constant B (C01) of the second invariant", "stress", 0.0,
+                {no_lower_bound, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
       parameter("REF", "Reference geometry from *INITIAL_FOAM_REFERENCE_GEOMETRY; not supported, must be 0",
-                "-", 0.0, 0.0, 0.0, TALUS_PARAMETER_INTEGER),
+                "-", 0.0, {0.0, 0.0}, TALUS_PARAMETER_INTEGER),
       parameter("SGL",
                 "Specimen gauge length for fitting A, B to LCID; curve fitting is not supported, must be 0",
-                "length", 0.0, 0.0, 0.0),
+                "length", 0.0, {0.0, 0.0}),
       parameter("SW", "Specimen width for fitting A, B to LCID; curve fitting is not supported, must be 0",
-                "length", 0.0, 0.0, 0.0),
+                "length", 0.0, {0.0, 0.0}),
       parameter("ST",
                 "Specimen thickness for fitting A, B to LCID; curve fitting is not supported, must be 0",
-                "length", 0.0, 0.0, 0.0),
+                "length", 0.0, {0.0, 0.0}),
       parameter("LCID", "Force-elongation curve to fit A, B to; curve fitting is not supported, give A and B",
-                "curve", 0.0, 0.0, 0.0, TALUS_PARAMETER_INTEGER | TALUS_PARAMETER_CURVE)};
+                "curve", 0.0, {0.0, 0.0}, TALUS_PARAMETER_INTEGER | TALUS_PARAMETER_CURVE)};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 2> keywords = {
       keyword("*MAT_MOONEY-RIVLIN_RUBBER", card_fields), keyword("*MAT_027", card_fields)};

@@ -46,23 +46,23 @@ struct NullMaterial {
     n_parameters
   };
   static constexpr std::array<talus_parameter, n_parameters> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         no_upper_bound),
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, no_upper_bound}),
       parameter("PC",
                 "Pressure cutoff (<= 0); read and without effect, since without an equation of state "
                 "the pressure is always zero",
-                "stress", 0.0, no_lower_bound, 0.0),
+                "stress", 0.0, {no_lower_bound, 0.0}),
       parameter("MU", "Dynamic viscosity; viscous deviatoric stress is not supported, must be 0 (blank)",
-                "viscosity", 0.0, 0.0, 0.0),
+                "viscosity", 0.0, {0.0, 0.0}),
       parameter("TEROD", "Relative volume V/V0 above which the point erodes (> 1); 0: no erosion in tension",
-                "-", 0.0, 0.0, no_upper_bound),
+                "-", 0.0, {0.0, no_upper_bound}),
       parameter("CEROD",
                 "Relative volume V/V0 below which the point erodes (in (0, 1)); 0: no erosion in "
                 "compression",
-                "-", 0.0, 0.0, 1.0),
+                "-", 0.0, {0.0, 1.0}),
       parameter("YM", "Young's modulus for the wave speed (time step, contact stiffness); 0: no wave speed",
-                "stress", 0.0, 0.0, no_upper_bound),
-      parameter("PR", "Poisson's ratio for the wave speed", "-", 0.0, -0.999, 0.4999)};
+                "stress", 0.0, {0.0, no_upper_bound}),
+      parameter("PR", "Poisson's ratio for the wave speed", "-", 0.0, {-0.999, 0.4999})};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 2> keywords = {keyword("*MAT_NULL", card_fields),
                                                                     keyword("*MAT_009", card_fields)};

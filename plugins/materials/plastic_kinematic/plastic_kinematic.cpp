@@ -52,22 +52,23 @@ struct PlasticKinematic {
   };
   enum State { effective_plastic_strain = 0, first_back_stress = 1, n_state = 7 };
   static constexpr std::array<talus_parameter, 10> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         no_upper_bound, fittable),
-      required_parameter("E", "Young's modulus", "stress", 0.0, no_upper_bound, fittable),
-      parameter("nu", "Poisson's ratio", "-", 0.0, -0.999, 0.4999, fittable),
-      required_parameter("SIGY", "Initial yield stress", "stress", 0.0, no_upper_bound, fittable),
-      parameter("ETAN", "Tangent modulus after yield, Et < E", "stress", 0.0, 0.0, no_upper_bound, fittable),
-      parameter("BETA", "Hardening mix: 0 kinematic, 1 isotropic, in between mixed", "-", 0.0, 0.0, 1.0,
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, no_upper_bound}, fittable),
+      required_parameter("E", "Young's modulus", "stress", {0.0, no_upper_bound}, fittable),
+      parameter("nu", "Poisson's ratio", "-", 0.0, {-0.999, 0.4999}, fittable),
+      required_parameter("SIGY", "Initial yield stress", "stress", {0.0, no_upper_bound}, fittable),
+      parameter("ETAN", "Tangent modulus after yield, Et < E", "stress", 0.0, {0.0, no_upper_bound},
                 fittable),
-      parameter("SRC", "Cowper-Symonds strain rate parameter C; 0: no rate effect", "1/time", 0.0, 0.0,
-                no_upper_bound, fittable),
-      parameter("SRP", "Cowper-Symonds exponent P; 0: no rate effect", "-", 0.0, 0.0, no_upper_bound,
+      parameter("BETA", "Hardening mix: 0 kinematic, 1 isotropic, in between mixed", "-", 0.0, {0.0, 1.0},
+                fittable),
+      parameter("SRC", "Cowper-Symonds strain rate parameter C; 0: no rate effect", "1/time", 0.0,
+                {0.0, no_upper_bound}, fittable),
+      parameter("SRP", "Cowper-Symonds exponent P; 0: no rate effect", "-", 0.0, {0.0, no_upper_bound},
                 fittable),
       parameter("FS", "Effective plastic strain at which the point fails and its element is deleted; 0: none",
-                "-", 0.0, 0.0, no_upper_bound, fittable),
-      parameter("VP", "Rate formulation: 0 scales the yield stress (the only one supported)", "-", 0.0, 0.0,
-                0.0, TALUS_PARAMETER_INTEGER)};
+                "-", 0.0, {0.0, no_upper_bound}, fittable),
+      parameter("VP", "Rate formulation: 0 scales the yield stress (the only one supported)", "-", 0.0,
+                {0.0, 0.0}, TALUS_PARAMETER_INTEGER)};
   static constexpr std::array<talus_state_variable, n_state> state_variables = {
       talus::sdk::state_variable("effective_plastic_strain",
                                  "Accumulated effective (von Mises) plastic strain", "-", 0.0,

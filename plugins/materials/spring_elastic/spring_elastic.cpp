@@ -18,8 +18,8 @@ struct SpringElastic {
   static constexpr const char* name = "spring_elastic";
   static constexpr const char* doc = "Linear elastic spring (LS-DYNA *MAT_S01): F = K delta.";
   static constexpr std::array<talus_parameter, 2> parameters = {
-      talus::sdk::required_parameter("K", "Stiffness: force per unit elongation", "stiffness", 0.0,
-                                     talus::sdk::no_upper_bound, TALUS_PARAMETER_FITTABLE),
+      talus::sdk::required_parameter("K", "Stiffness: force per unit elongation", "stiffness",
+                                     {0.0, talus::sdk::no_upper_bound}, TALUS_PARAMETER_FITTABLE),
       talus::discrete::failure_force_parameter()};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 2> keywords = {

@@ -51,15 +51,15 @@ struct SpringGeneralNonlinear {
   enum State { largest_elongation = 0, smallest_elongation, n_state };
   static constexpr std::array<talus_parameter, n_parameters> parameters = {
       talus::sdk::required_parameter("LCDL", "Load curve of force against elongation for loading", "curve",
-                                     1.0, no_upper_bound, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
+                                     {1.0, no_upper_bound}, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
       talus::sdk::required_parameter("LCDU", "Load curve of force against elongation for unloading", "curve",
-                                     1.0, no_upper_bound, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
+                                     {1.0, no_upper_bound}, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
       parameter("BETA", "Hardening parameter of the yield option; not supported, must be 0 (blank)", "-", 0.0,
-                0.0, 0.0),
-      parameter("TYI", "Initial yield force in tension; not supported, must be 0 (blank)", "force", 0.0, 0.0,
-                0.0),
+                {0.0, 0.0}),
+      parameter("TYI", "Initial yield force in tension; not supported, must be 0 (blank)", "force", 0.0,
+                {0.0, 0.0}),
       parameter("CYI", "Initial yield force in compression; not supported, must be 0 (blank)", "force", 0.0,
-                0.0, 0.0),
+                {0.0, 0.0}),
       talus::discrete::failure_force_parameter()};
   static constexpr std::array<talus_state_variable, n_state> state_variables = {
       talus::sdk::state_variable("largest_elongation", "Largest elongation reached in tension, d_max >= 0",

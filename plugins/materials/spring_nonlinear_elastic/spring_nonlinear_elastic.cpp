@@ -29,12 +29,12 @@ struct SpringNonlinearElastic {
       "elongation, optionally scaled by the curve LCR of a factor against the elongation rate.";
   enum Parameter { force_curve = 0, rate_curve, failure_force, n_parameters };
   static constexpr std::array<talus_parameter, n_parameters> parameters = {
-      talus::sdk::required_parameter("LCD", "Load curve of force against elongation", "curve", 1.0,
-                                     talus::sdk::no_upper_bound,
+      talus::sdk::required_parameter("LCD", "Load curve of force against elongation", "curve",
+                                     {1.0, talus::sdk::no_upper_bound},
                                      TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
       talus::sdk::parameter(
           "LCR", "Load curve of a scale factor on the force against the elongation rate; 0 none", "curve",
-          0.0, 0.0, talus::sdk::no_upper_bound, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
+          0.0, {0.0, talus::sdk::no_upper_bound}, TALUS_PARAMETER_CURVE | TALUS_PARAMETER_INTEGER),
       talus::discrete::failure_force_parameter()};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 2> keywords = {

@@ -40,16 +40,16 @@ struct Viscoelastic {
       "G(t) = GI + (G0 - GI) exp(-BETA t), hypoelastic with a recursive exponential update.";
   enum Parameter { density = 0, bulk_modulus = 1, short_time_shear = 2, long_time_shear = 3, decay = 4 };
   static constexpr std::array<talus_parameter, 5> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      required_parameter("BULK", "Elastic bulk modulus K", "stress", 0.0, no_upper_bound,
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      required_parameter("BULK", "Elastic bulk modulus K", "stress", {0.0, no_upper_bound},
                          TALUS_PARAMETER_FITTABLE),
-      required_parameter("G0", "Short-time (instantaneous) shear modulus G0 >= GI", "stress", 0.0,
-                         no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      required_parameter("GI", "Long-time (infinite) shear modulus GI <= G0", "stress", 0.0, no_upper_bound,
+      required_parameter("G0", "Short-time (instantaneous) shear modulus G0 >= GI", "stress",
+                         {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      required_parameter("GI", "Long-time (infinite) shear modulus GI <= G0", "stress", {0.0, no_upper_bound},
                          TALUS_PARAMETER_FITTABLE),
-      required_parameter("BETA", "Decay constant beta of the shear relaxation", "1/time", 0.0, no_upper_bound,
-                         TALUS_PARAMETER_FITTABLE)};
+      required_parameter("BETA", "Decay constant beta of the shear relaxation", "1/time",
+                         {0.0, no_upper_bound}, TALUS_PARAMETER_FITTABLE)};
   // The decaying deviatoric stress h, tensor components in Voigt order, in the current frame: the
   // element turns it with the stress (TALUS_STATE_TENSOR).
   static constexpr std::array<talus_state_variable, 6> state_variables = {

@@ -28,12 +28,12 @@ struct NeoHookean {
       "(Bonet & Wood 2008, eq. 6.28); an SDK example on the deformation gradient.";
   enum Parameter { density = 0, shear_modulus = 1, bulk_modulus = 2 };
   static constexpr std::array<talus_parameter, 3> parameters = {
-      required_parameter("density", "Mass density in the reference configuration", "density", 0.0,
-                         talus::sdk::no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      required_parameter("shear_modulus", "Initial shear modulus mu", "stress", 0.0,
-                         talus::sdk::no_upper_bound, TALUS_PARAMETER_FITTABLE),
-      required_parameter("bulk_modulus", "Initial bulk modulus K (lambda = K - 2 mu / 3)", "stress", 0.0,
-                         talus::sdk::no_upper_bound, TALUS_PARAMETER_FITTABLE)};
+      required_parameter("density", "Mass density in the reference configuration", "density",
+                         {0.0, talus::sdk::no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      required_parameter("shear_modulus", "Initial shear modulus mu", "stress",
+                         {0.0, talus::sdk::no_upper_bound}, TALUS_PARAMETER_FITTABLE),
+      required_parameter("bulk_modulus", "Initial bulk modulus K (lambda = K - 2 mu / 3)", "stress",
+                         {0.0, talus::sdk::no_upper_bound}, TALUS_PARAMETER_FITTABLE)};
   static constexpr std::array<talus_state_variable, 0> state_variables = {};
   static constexpr std::array<talus_keyword_binding, 1> keywords = {keyword("*MAT_NEO_HOOKEAN", card_fields)};
   static constexpr uint32_t kinematics = TALUS_KINEMATICS_DEFORMATION_GRADIENT;

@@ -26,12 +26,13 @@ struct TibiaIndex {
   static constexpr const char* time_unit = "ms";
   static constexpr std::array<talus_parameter, 4> parameters = {
       parameter("critical_moment", "critical bending moment M_C (Hybrid III 50th: 225 N m)", "moment", 225.0,
-                1e-9),
-      parameter("critical_force", "critical axial force F_C (Hybrid III 50th: 35.9 kN)", "force", 35.9, 1e-9),
+                {1e-9}),
+      parameter("critical_force", "critical axial force F_C (Hybrid III 50th: 35.9 kN)", "force", 35.9,
+                {1e-9}),
       parameter("axial_component", "the moment component about the tibia's axis, left out: 0 x, 1 y, 2 z",
-                "-", 2, 0, 2, TALUS_PARAMETER_INTEGER),
+                "-", 2, {0, 2}, TALUS_PARAMETER_INTEGER),
       parameter("limit", "the TI limit the ratio is reported against (FMVSS 208, ECE R94: 1.3)", "-", 1.3,
-                1e-9)};
+                {1e-9})};
   // The core converts the channels into these units whatever the history files are in
   // (kN*mm is N*m, N is 1e-3 kN) and filters them at CFC 600, as SAE J211 asks for tibia loads.
   static constexpr std::array<talus_channel_role, 2> roles = {
