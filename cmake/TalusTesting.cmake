@@ -19,9 +19,10 @@ target_link_libraries(talus_test_precompiled_header PRIVATE talus_test_support)
 # In the sanitizer build the test programs' own code is not instrumented (it is linked with the
 # sanitizer runtimes, so what it calls in the core, the plugins and the tools is checked): the
 # sanitizers' instrumentation doubled the compile time of a test program, and CI runs both
-# builds within 30 minutes. What is checked is the code under test, except header-only code a
-# test calls directly (its heap use is still checked by the linked allocator). Mixing is safe with
-# libstdc++ as long as _GLIBCXX_SANITIZE_VECTOR stays undefined (no container annotations).
+# builds and a fuzzing build within its time. What is checked is the code under test, except
+# header-only code a test calls directly (its heap use is still checked by the linked allocator).
+# Mixing is safe with libstdc++ as long as _GLIBCXX_SANITIZE_VECTOR stays undefined (no container
+# annotations).
 function(talus_test_compile_options target)
   target_compile_options(${target} PRIVATE -O1)
   if(TALUS_SANITIZE)

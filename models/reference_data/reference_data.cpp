@@ -20,7 +20,7 @@ std::filesystem::path directory() {
   if (error)
     throw std::runtime_error("cannot locate the running program (/proc/self/exe: " + error.message() +
                              ") to find the reference data; set " + directory_variable);
-  const std::filesystem::path folder = program.parent_path().parent_path() / "share" / "talus" / "data";
+  const std::filesystem::path folder = (program.parent_path() / TALUS_DATA_FROM_PROGRAMS).lexically_normal();
   if (!std::filesystem::is_directory(folder))
     throw std::runtime_error("the reference data folder " + folder.string() +
                              " does not exist (it is the repository's data/, installed or linked "

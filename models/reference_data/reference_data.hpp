@@ -11,7 +11,8 @@ namespace talus::reference_data {
 inline constexpr const char* directory_variable = "TALUS_DATA_DIRECTORY";
 
 /// The reference data folder: $TALUS_DATA_DIRECTORY when it is set, otherwise
-/// <folder of the running program>/../share/talus/data, which is where `cmake --install` puts
+/// <folder of the running program>/../share/talus/data (the path from the installed programs to
+/// the installed data, as CMake's install layout gives it), which is where `cmake --install` puts
 /// data/ and where the build tree links it (build/bin/ and build/tests/ both sit beside
 /// build/share/). Throws std::runtime_error naming the places it looked when none exists.
 std::filesystem::path directory();

@@ -45,10 +45,15 @@ add_dependencies(test_element_families talus_test_element_families talus_materia
 
 # A plugin of the previous minor ABI, 1.3: plain C against the frozen header in abi_1_3/ (not the
 # SDK), as a third party's plugin built before 1.4 is. test_plugin_loading loads and runs it.
-add_library(talus_test_abi_1_3_material MODULE abi_1_3_material_plugin.c)
-target_include_directories(talus_test_abi_1_3_material PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi_1_3)
-set_target_properties(talus_test_abi_1_3_material PROPERTIES C_STANDARD 11 C_VISIBILITY_PRESET hidden
-                      LIBRARY_OUTPUT_DIRECTORY ${test_plugin_directory})
-target_link_libraries(talus_test_abi_1_3_material PRIVATE m)
-target_link_options(talus_test_abi_1_3_material PRIVATE "LINKER:--no-undefined")
-add_dependencies(test_plugin_loading talus_test_abi_1_3_material talus_contact_penalty)
+# Built twice: as it is, and with a kind whose density is misnamed (refused by the 1.3 rule).
+foreach(variant abi_1_3_material abi_1_3_without_density)
+  add_library(talus_test_${variant} MODULE abi_1_3_material_plugin.c)
+  target_include_directories(talus_test_${variant} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi_1_3)
+  set_target_properties(talus_test_${variant} PROPERTIES C_STANDARD 11 C_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${test_plugin_directory})
+  target_link_libraries(talus_test_${variant} PRIVATE m)
+  target_link_options(talus_test_${variant} PRIVATE "LINKER:--no-undefined")
+  add_dependencies(test_plugin_loading talus_test_${variant})
+endforeach()
+target_compile_definitions(talus_test_abi_1_3_without_density PRIVATE TALUS_TEST_WITHOUT_DENSITY)
+add_dependencies(test_plugin_loading talus_contact_penalty)

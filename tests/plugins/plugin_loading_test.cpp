@@ -140,6 +140,12 @@ INSTANTIATE_TEST_SUITE_P(
                       LoadStatus::invalid_descriptor,
                       {"invalid descriptor", "material kind 'test_parameter_without_doc'",
                        "parameter 'shear_modulus' has no doc string"}},
+        // ABI 1.3's contract: a material kind of solids gives its density by the name "density".
+        RefusedPlugin{"abi_1_3_without_density",
+                      test_plugin("talus_test_abi_1_3_without_density"),
+                      LoadStatus::invalid_descriptor,
+                      {"invalid descriptor", "material kind 'test_abi_1_3_linear'",
+                       "no 'density' parameter (an ABI 1.3 or older kind states its density by it)"}},
         // A dimension is checked at load, not first when a deck converts units.
         RefusedPlugin{"unknown_dimension",
                       test_plugin("talus_test_unknown_dimension"),
@@ -245,30 +251,39 @@ TEST(PluginLoading, GoodPluginKindIsReadFromItsCardAndRuns) {
 }
 
 // Requirement (ABI policy, docs/plugin_guide.md): a plugin built against the previous minor
-// version loads and runs. The plugin is plain C against the frozen 1.3 header (no `properties`
-// in its kind): its density is its parameter "density", as 1.3 had it, and contact on its part is
-// refused with a message that names the kind and the ABI instead of running without a penalty.
+// version loads and runs, and keeps the contract of its version. The plugin is plain C against
+// the frozen 1.3 header (no `properties` in its kinds), with two kinds, so that the second is read
+// at the plugin's own stride. Its density is its parameter "density", as 1.3 had it; its contact
+// bulk modulus comes by the names 1.3 knew: E and nu give E / (3 (1 - 2 nu)), and moduli named
+// otherwise give none, so contact on them is refused naming the kind (it never ran in 1.3 either).
 TEST(PluginLoading, PluginBuiltAgainstThePreviousMinorVersionLoadsAndRuns) {
   const auto registry = talus::testing::builtin_registry();
   const LoadResult result = registry->load(test_plugin("talus_test_abi_1_3_material"));
   ASSERT_EQ(result.status, LoadStatus::ok) << result.message;
-  const std::string material_cards = "*MAT_TEST_ABI_1_3\n" + card({"1", "1e-06", "0.01", "0.001"});
-  const talus::Model model = model_of(one_element_deck(material_cards, 1e-3), *registry);
+  const auto* young_kind = registry->find_material("test_abi_1_3_young");
+  ASSERT_NE(young_kind, nullptr);
+  EXPECT_EQ(young_kind->kind->n_parameters, 3u);
+  EXPECT_STREQ(young_kind->kind->parameters[1].name, "E");
+  EXPECT_EQ(young_kind->kind->properties, nullptr);  // the host zero-extends a 1.3 kind
+
+  const std::string bulk_cards = "*MAT_TEST_ABI_1_3\n" + card({"1", "1e-06", "0.01", "0.001"});
+  const talus::Model model = model_of(one_element_deck(bulk_cards, 1e-3), *registry);
   const talus::MaterialDefinition& material = model.materials.at(1);
-  EXPECT_EQ(material.kind->properties, nullptr);  // the host zero-extends a 1.3 kind
+  EXPECT_EQ(material.kind->properties, nullptr);
   EXPECT_EQ(material.density(), 1e-6);
   EXPECT_EQ(material.properties().contact_bulk_modulus, 0.0);
-  talus::Solver solver(model, *registry, talus::RunOptions{});
-  const talus::RunSummary summary = solver.run();
-  EXPECT_EQ(summary.termination, "normal") << summary.reason;
-  EXPECT_GT(summary.cycles, 0);
+  {  // one solver at a time per registry
+    talus::Solver solver(model, *registry, talus::RunOptions{});
+    const talus::RunSummary summary = solver.run();
+    EXPECT_EQ(summary.termination, "normal") << summary.reason;
+    EXPECT_GT(summary.cycles, 0);
+  }
 
   const std::string contact_cards =
       "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n" + card({"0"}) + card({"0"}) + card({"1", "1"});
   std::string message;
   try {
-    const talus::Model with_contact =
-        model_of(one_element_deck(material_cards + contact_cards, 1e-3), *registry);
+    const talus::Model with_contact = model_of(one_element_deck(bulk_cards + contact_cards, 1e-3), *registry);
     talus::Solver contact_solver(with_contact, *registry, talus::RunOptions{});
   } catch (const talus::InputError& error) {
     message = error.what();
@@ -276,6 +291,14 @@ TEST(PluginLoading, PluginBuiltAgainstThePreviousMinorVersionLoadsAndRuns) {
   EXPECT_TRUE(
       contains(message, "kind 'test_abi_1_3_linear') states no bulk modulus for the penalty stiffness"));
   EXPECT_TRUE(contains(message, "built against ABI 1.3 or older"));
+
+  // The kind in E and nu: the 1.3 rule gives 0.01 / (3 (1 - 0.6)), and its contact runs.
+  const std::string young_cards = "*MAT_TEST_ABI_1_3_YOUNG\n" + card({"1", "1e-06", "0.01", "0.3"});
+  const talus::Model young_model = model_of(one_element_deck(young_cards + contact_cards, 1e-3), *registry);
+  EXPECT_DOUBLE_EQ(young_model.materials.at(1).properties().contact_bulk_modulus, 0.01 / (3.0 * (1.0 - 0.6)));
+  talus::Solver young_solver(young_model, *registry, talus::RunOptions{});
+  const talus::RunSummary young_summary = young_solver.run();
+  EXPECT_EQ(young_summary.termination, "normal") << young_summary.reason;
 }
 
 // -------------------------------------------------------------------------------------------

@@ -15,4 +15,5 @@ target_compile_definitions(test_sdk_consumer PRIVATE
 # `cmake --install` copies what the build made, so everything installed must be built before
 # the test runs: the core, the built-in plugins and the command line.
 add_dependencies(test_sdk_consumer
-  talus_core talus_workflow talus_material_elastic talus_element_hex8 talus_example_neo_hookean talus)
+  talus_core talus_workflow talus_material_elastic talus_element_hex8 talus_example_neo_hookean talus
+  talus_knee_deck talus_knee_summary)

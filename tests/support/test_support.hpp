@@ -6,7 +6,12 @@
 #include <talus/plugin_host.hpp>
 #include <talus/solver.hpp>
 
+// GoogleTest names the decks keep_test_deck() keeps; a program built without it (a benchmark
+// that borrows the mesh helpers) does without.
+#if __has_include(<gtest/gtest.h>)
 #include <gtest/gtest.h>
+#define TALUS_TEST_SUPPORT_NAMES_TESTS 1
+#endif
 #include <unistd.h>
 
 #include <array>
@@ -255,9 +260,11 @@ struct PreparedRun {
 inline void keep_test_deck(const std::string& deck_text) {
   const char* folder = std::getenv("TALUS_TEST_DECK_FOLDER");
   if (folder == nullptr || *folder == '\0') return;
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string name = test == nullptr ? std::string("outside_a_test")
-                                           : std::string(test->test_suite_name()) + "." + test->name();
+  std::string name = "outside_a_test";
+#ifdef TALUS_TEST_SUPPORT_NAMES_TESTS
+  if (const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info())
+    name = std::string(test->test_suite_name()) + "." + test->name();
+#endif
   static std::map<std::string, int> decks_of_test;
   std::string file_name = name + "." + std::to_string(decks_of_test[name]++) + ".k";
   for (char& c : file_name)

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -21,11 +23,38 @@ const std::string parent_folder_reference = std::string("..") + "/" + "shared";
 const std::string design_folder_reference = std::string("shared") + "/" + "design";
 const std::string data_folder_reference = std::string("shared") + "/" + "data";
 
-/// "path:line: text" for every line under `root` that names the folder beside the repository.
-/// Build folders (any folder holding a CMakeCache.txt), .git and results/ are not the
-/// repository's content and are skipped, as are binary files (a NUL byte in them).
-std::vector<std::string> references_outside(const std::filesystem::path& root) {
-  std::vector<std::string> found;
+/// Whether `text` names `pattern` as a folder: an occurrence not followed by a letter, digit or
+/// underscore (so a header named shared_ptr.hpp one folder up is not the folder).
+bool names_folder(const std::string& text, const std::string& pattern) {
+  for (size_t at = text.find(pattern); at != std::string::npos; at = text.find(pattern, at + 1)) {
+    const size_t next = at + pattern.size();
+    if (next == text.size() || !(std::isalnum(static_cast<unsigned char>(text[next])) || text[next] == '_'))
+      return true;
+  }
+  return false;
+}
+
+/// The files of the repository under `root`: what git tracks when `root` is a checkout (so that
+/// untracked local files do not count), else every file below it but build folders (any folder
+/// holding a CMakeCache.txt), .git and results/, as in a copy made by `git archive`.
+std::vector<std::filesystem::path> repository_files(const std::filesystem::path& root) {
+  std::vector<std::filesystem::path> files;
+  if (std::filesystem::exists(root / ".git")) {
+    const std::string command = "git -C '" + root.string() + "' ls-files -z 2>/dev/null";
+    if (FILE* pipe = popen(command.c_str(), "r")) {
+      std::string name;
+      for (int c = std::fgetc(pipe); c != EOF; c = std::fgetc(pipe)) {
+        if (c != '\0') {
+          name += static_cast<char>(c);
+          continue;
+        }
+        files.push_back(root / name);
+        name.clear();
+      }
+      if (pclose(pipe) == 0 && !files.empty()) return files;
+      files.clear();
+    }
+  }
   auto entry = std::filesystem::recursive_directory_iterator(root);
   for (; entry != std::filesystem::recursive_directory_iterator(); ++entry) {
     const std::filesystem::path& path = entry->path();
@@ -35,7 +64,17 @@ std::vector<std::string> references_outside(const std::filesystem::path& root) {
         entry.disable_recursion_pending();
       continue;
     }
-    if (!entry->is_regular_file() || entry->is_symlink()) continue;
+    if (entry->is_regular_file() && !entry->is_symlink()) files.push_back(path);
+  }
+  return files;
+}
+
+/// "path:line: text" for every line of the repository under `root` that names the folder beside
+/// the repository. Binary files (a NUL byte in them) are skipped.
+std::vector<std::string> references_outside(const std::filesystem::path& root) {
+  std::vector<std::string> found;
+  for (const std::filesystem::path& path : repository_files(root)) {
+    if (!std::filesystem::is_regular_file(path) || std::filesystem::is_symlink(path)) continue;
     std::ifstream in(path, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (text.find('\0') != std::string::npos) continue;
@@ -46,7 +85,7 @@ std::vector<std::string> references_outside(const std::filesystem::path& root) {
       const std::string content = text.substr(line_start, line_end - line_start);
       for (const std::string* pattern :
            {&parent_folder_reference, &design_folder_reference, &data_folder_reference})
-        if (content.find(*pattern) != std::string::npos) {
+        if (names_folder(content, *pattern)) {
           found.push_back(std::filesystem::relative(path, root).string() + ":" + std::to_string(line) + ": " +
                           content);
           break;
@@ -65,6 +104,8 @@ TEST(StandaloneRepository, TheSearchFindsAReferenceToTheFolderBesideTheRepositor
   std::ofstream(folder / "code.cpp") << "// rules in " << design_folder_reference << "/KEYWORDS.md\n";
   std::filesystem::create_directories(folder / "build-any");
   std::ofstream(folder / "build-any" / "CMakeCache.txt") << parent_folder_reference << "\n";
+  // A name that only begins like the folder is not a reference to it.
+  std::ofstream(folder / "pointer.cpp") << "#include \"" << parent_folder_reference << "_ptr.hpp\"\n";
   const auto found = references_outside(folder.path());
   ASSERT_EQ(found.size(), 2u);
   EXPECT_TRUE(std::find(found.begin(), found.end(),

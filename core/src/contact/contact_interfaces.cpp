@@ -103,17 +103,6 @@ struct Pair {
   std::array<double, 3> normal{};
 };
 
-/// Whether parameter k of a contact kind is the penalty scale that *CONTROL_CONTACT SLSFAC sets:
-/// the parameter flagged TALUS_PARAMETER_CONTACT_PENALTY_SCALE (ABI 1.4), or, for a kind that
-/// flags none (built before 1.4), the parameter named "SLSFAC" as those versions had it.
-bool is_contact_penalty_scale(const talus_contact_kind& kind, uint32_t k) {
-  bool any_flagged = false;
-  for (uint32_t p = 0; p < kind.n_parameters; ++p)
-    any_flagged = any_flagged || (kind.parameters[p].flags & TALUS_PARAMETER_CONTACT_PENALTY_SCALE) != 0;
-  if (any_flagged) return (kind.parameters[k].flags & TALUS_PARAMETER_CONTACT_PENALTY_SCALE) != 0;
-  return std::string(kind.parameters[k].name) == "SLSFAC";
-}
-
 bool segment_has_node(const ContactSegment& segment, int32_t node) {
   return std::find(segment.nodes.begin(), segment.nodes.end(), node) != segment.nodes.end();
 }
@@ -153,7 +142,10 @@ ContactInterfaces::ContactInterfaces(const Model& model, int block_length,
     interface.penetration_as_reference = ignore != 0;
     if (model.controls.contact_penalty_scale >= 0.0)
       for (uint32_t k = 0; k < kind.n_parameters; ++k)
-        if (is_contact_penalty_scale(kind, k)) interface.props[k] = model.controls.contact_penalty_scale;
+        // The parameter flagged TALUS_PARAMETER_CONTACT_PENALTY_SCALE (the loader flags an ABI
+        // 1.3 kind's "SLSFAC" in its copy of the table).
+        if ((kind.parameters[k].flags & TALUS_PARAMETER_CONTACT_PENALTY_SCALE) != 0)
+          interface.props[k] = model.controls.contact_penalty_scale;
     if (two_way) {
       interface.passes[1].slave = &interface.second;
       interface.passes[1].master = &interface.first;

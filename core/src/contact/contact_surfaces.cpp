@@ -73,8 +73,8 @@ double contact_bulk_modulus(const MaterialDefinition& material, const SourceLoca
   throw InputError(where,
                    "contact: material " + std::to_string(material.id) + " (" + material.keyword + ", kind '" +
                        material.kind->name + "') states no bulk modulus for the penalty stiffness" +
-                       (before_abi_1_4 ? " (its plugin was built against ABI 1.3 or older, before materials "
-                                         "stated it; rebuild it against ABI 1.4)"
+                       (before_abi_1_4 ? " (its plugin was built against ABI 1.3 or older, where a material "
+                                         "gives it by a parameter K or BULK, or E and nu)"
                                        : ""));
 }
 

@@ -3,22 +3,34 @@
 //
 // A kind built against ABI 1.0 to 1.3 has no `properties` (the host zero-extends its struct):
 // for it the core keeps the contract of those versions, the one place where it still reads a
-// parameter by its name. The density is the parameter "density" (a force-elongation kind may
-// lack it: 0); such a kind states no contact bulk modulus, so contact on its parts is refused.
+// kind's parameters by their names. The density is the parameter "density" (a force-elongation
+// kind may lack it: 0). The contact bulk modulus is its parameter "K" or "BULK", else
+// E / (3 (1 - 2 min(nu, 0.49))) from "E" (or "YM") and "nu" (or "PR"), else none (contact on its
+// parts is then refused, naming the kind).
 #include <talus/model.hpp>
 
+#include <algorithm>
 #include <string>
 
 namespace talus {
 
 namespace {
 
-/// The ABI 1.0 to 1.3 contract: the density is the parameter named "density".
+/// The ABI 1.0 to 1.3 contract, by parameter names.
 talus_material_properties properties_before_abi_1_4(const MaterialDefinition& material) {
+  const auto value = [&material](const char* name, const char* alternative) -> const double* {
+    int k = material.parameter_index(name);
+    if (k < 0 && alternative != nullptr) k = material.parameter_index(alternative);
+    return k >= 0 ? &material.props[static_cast<size_t>(k)] : nullptr;
+  };
   talus_material_properties properties{};
   properties.struct_size = sizeof(talus_material_properties);
-  const int density = material.parameter_index("density");
-  properties.density = density >= 0 ? material.props[static_cast<size_t>(density)] : 0.0;
+  if (const double* density = value("density", nullptr)) properties.density = *density;
+  if (const double* bulk = value("K", "BULK")) {
+    properties.contact_bulk_modulus = *bulk;
+  } else if (const double* youngs = value("E", "YM"), *poisson = value("nu", "PR"); youngs && poisson) {
+    properties.contact_bulk_modulus = *youngs / (3.0 * (1.0 - 2.0 * std::min(*poisson, 0.49)));
+  }
   return properties;
 }
 

@@ -52,6 +52,8 @@ struct PluginRegistry::Library {
   std::deque<talus_element_kind> element_kinds;
   std::deque<talus_contact_kind> contact_kinds;
   std::deque<talus_injury_kind> injury_kinds;  // ABI 1.3
+  // Parameter tables the host rewrote for an older minor's contract (below), owned here.
+  std::deque<std::vector<talus_parameter>> parameter_tables;
   ~Library() {
     if (initialized && entry->deinit != nullptr) entry->deinit();
     if (handle != nullptr) dlclose(handle);
@@ -437,7 +439,18 @@ LoadResult PluginRegistry::load(const std::filesystem::path& library_path) {
       return invalid("contact factory table is malformed");
     for (uint32_t k = 0; k < factory->n_kinds; ++k) {  // contact kinds begin with ABI 1.3
       library->contact_kinds.push_back(copy_table_item(factory->kinds, k, sizeof(talus_contact_kind)));
-      const talus_contact_kind& kind = library->contact_kinds.back();
+      talus_contact_kind& kind = library->contact_kinds.back();
+      // ABI 1.3 named the parameter that *CONTROL_CONTACT SLSFAC sets "SLSFAC"; from 1.4 a kind
+      // flags it. The host flags it in its own copy of an older kind's table, so that the loop
+      // only ever reads the flag.
+      if (entry->abi_version_minor < 4 && kind.n_parameters > 0 && kind.parameters != nullptr) {
+        std::vector<talus_parameter>& table =
+            library->parameter_tables.emplace_back(kind.parameters, kind.parameters + kind.n_parameters);
+        for (talus_parameter& parameter : table)
+          if (parameter.name != nullptr && std::strcmp(parameter.name, "SLSFAC") == 0)
+            parameter.flags |= TALUS_PARAMETER_CONTACT_PENALTY_SCALE;
+        kind.parameters = table.data();
+      }
       const std::string problem = validate_contact_kind(kind);
       if (!problem.empty()) return invalid(problem);
       new_contacts.push_back({&kind, library->origin});
@@ -593,12 +606,16 @@ std::string validate_contact_kind(const talus_contact_kind& kind) {
     return who + "no locate or compute_forces function";
   if (kind.n_parameters > 0 && kind.parameters == nullptr) return who + "parameters missing";
   std::set<std::string> names;
+  int penalty_scales = 0;
   for (uint32_t k = 0; k < kind.n_parameters; ++k) {
     const std::string problem = validate_parameter(kind.parameters[k]);
     if (!problem.empty()) return who + problem;
     if (!names.insert(kind.parameters[k].name).second)
       return who + "parameter '" + kind.parameters[k].name + "' is declared twice";
+    if ((kind.parameters[k].flags & TALUS_PARAMETER_CONTACT_PENALTY_SCALE) != 0) ++penalty_scales;
   }
+  if (penalty_scales > 1)
+    return who + "more than one parameter carries TALUS_PARAMETER_CONTACT_PENALTY_SCALE";
   const std::string state_problem = validate_state(kind.pair_state, kind.n_pair_state);
   if (!state_problem.empty()) return who + state_problem;
   if (kind.n_keywords > 0 && kind.keywords == nullptr) return who + "keyword bindings missing";

@@ -68,8 +68,9 @@ extern "C" {
  *        TALUS_PARAMETER_CONTACT_PENALTY_SCALE marks the contact parameter that *CONTROL_CONTACT
  *        SLSFAC sets. For a kind built against 1.0 to 1.3 (a struct_size without `properties`)
  *        the core keeps the contract of those versions: the density is the parameter named
- *        "density", the penalty scale the parameter named "SLSFAC", and such a material gives
- *        contact no bulk modulus (contact on its parts is refused, naming the kind).
+ *        "density", the penalty scale the parameter named "SLSFAC", and the contact bulk modulus
+ *        a parameter "K" or "BULK", else E / (3 (1 - 2 min(nu, 0.49))) from "E" (or "YM") and
+ *        "nu" (or "PR"); a 1.3 material with none of these gets no contact (refused, naming it).
  * The versioning policy (what bumps the minor and what the major) is in docs/plugin_guide.md. */
 
 /* The one symbol a plugin library exports. */

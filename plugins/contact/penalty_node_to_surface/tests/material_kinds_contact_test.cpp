@@ -10,7 +10,7 @@
 // *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE between them. Nothing else acts along x, so the momentum
 // of the two blocks stays to round-off while the contact forces act in equal and opposite pairs;
 // the contact must stop the moving block (without contact it would keep all its momentum) with
-// the faces overlapping by less than 2 % of the element size.
+// the faces overlapping by less than 1 % of the element size.
 #include <test_support.hpp>
 
 #include <talus/error.hpp>
@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -71,8 +72,34 @@ const std::map<std::string, std::string>& material_cards() {
   return cards;
 }
 
+/// The contact bulk modulus each card gives, worked out by hand from the card's values (GPa):
+/// K where the law has one, else E / (3 (1 - 2 min(nu, 0.49))), with E = 2 G (1 + nu) and the
+/// small-strain G of a hyperelastic law.
+double expected_contact_bulk_modulus(const std::string& kind) {
+  const auto from_youngs = [](double e, double nu) { return e / (3.0 * (1.0 - 2.0 * std::min(nu, 0.49))); };
+  const double mooney_shear = 2.0 * (0.002 + 0.0005);                               // 2 (A + B)
+  const double ogden_shear = 0.5 * (6.3e-4 * 1.3 + 1.2e-6 * 5.0 + -1.0e-5 * -2.0);  // 1/2 sum mu_i alpha_i
+  const std::map<std::string, double> expected = {
+      {"elastic", from_youngs(0.01, 0.3)},
+      {"viscoelastic", 0.02},
+      {"mooney_rivlin", from_youngs(2.0 * mooney_shear * 1.45, 0.45)},
+      {"ogden_rubber", from_youngs(2.0 * ogden_shear * 1.499, 0.499)},
+      {"neo_hookean", 0.03},
+      {"ligament_weiss", 0.1},
+      {"ligament_curve_solid", 0.1},
+      {"piecewise_linear_plasticity", from_youngs(0.01, 0.3)},
+      {"plastic_kinematic", from_youngs(0.01, 0.3)},
+      {"low_density_foam", 0.01 / 3.0},  // E / 3: the law's Poisson's ratio is 0
+      {"simplified_rubber", 0.03},
+      {"null_material", from_youngs(0.2, 0.3)},
+      {"rigid", from_youngs(0.2, 0.3)},
+  };
+  return expected.at(kind);
+}
+
 struct CollisionOutcome {
   std::string termination;
+  double contact_bulk_modulus = 0.0;  ///< as material 1 states it
   double momentum_start = 0.0;
   double largest_momentum_error = 0.0;  ///< relative to momentum_start
   double moving_momentum_end = 0.0;
@@ -113,6 +140,7 @@ CollisionOutcome collide(const std::string& moving_material_cards, double after_
     return std::inner_product(v.begin(), v.end(), m.begin(), 0.0);
   };
   CollisionOutcome outcome;
+  outcome.contact_bulk_modulus = run.model->materials.at(1).properties().contact_bulk_modulus;
   outcome.momentum_start = momentum();
   std::vector<std::pair<size_t, size_t>>
       facing;  // node (2, j, k) of the moving block, (0, j + 1, k + 1) of the other
@@ -175,10 +203,14 @@ TEST_P(MaterialKindContact, ABlockOfTheKindIsStoppedByContactWithoutPassingThrou
       outcome.moving_momentum_end / outcome.momentum_start, outcome.front_face_speed_end / 0.1,
       outcome.deepest_overlap);
   EXPECT_EQ(outcome.termination, "normal");
+  // The penalty takes the softer side's K, here always the moving block's, so a wrong modulus
+  // would show only as a softer or stiffer contact: the value itself is checked (to round-off).
+  EXPECT_NEAR(outcome.contact_bulk_modulus, expected_contact_bulk_modulus(GetParam()),
+              1e-12 * expected_contact_bulk_modulus(GetParam()));
   ASSERT_GT(outcome.momentum_start, 0.0);
   // Contact forces come in equal and opposite pairs and nothing else acts along x: the total
-  // momentum is conserved to round-off (1e-6 relative, as in the two-block contact test).
-  EXPECT_LT(outcome.largest_momentum_error, 1e-6);
+  // momentum is conserved to round-off (1e-12 relative; 1e-15 measured).
+  EXPECT_LT(outcome.largest_momentum_error, 1e-12);
   // The contact took at least half the moving block's momentum (without it, none is taken), or,
   // for the null material, half its facing nodes' speed.
   if (carries_stress)

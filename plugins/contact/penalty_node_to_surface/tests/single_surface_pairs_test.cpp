@@ -197,16 +197,18 @@ TEST_P(SingleSurfacePair, TheMovingBodyIsStoppedWithoutPassingThrough) {
       outcome.deepest_overlap, 100.0 * outcome.largest_energy_error);
   EXPECT_EQ(outcome.termination, "normal");
   ASSERT_GT(outcome.momentum_start, 0.0);
-  // Contact forces act in equal and opposite pairs: the momentum along x is kept to round-off.
-  EXPECT_LT(outcome.largest_momentum_error, 1e-6);
+  // Contact forces act in equal and opposite pairs: the momentum along x is kept to round-off
+  // (1e-12 relative; up to 4e-15 measured).
+  EXPECT_LT(outcome.largest_momentum_error, 1e-12);
   // The single surface found the pair: by the end A no longer closes on B (without contact it
   // would still close at the full speed): their centres of mass part, or move together after a
   // perfectly inelastic meeting; 10 % of the speed allows for the bodies' own vibration.
   EXPECT_LT(outcome.closing_speed_end, 0.1 * speed);
-  // The energy balance error is printed, not bounded: 1.5 to 15 % over these runs (2.2 % for the
-  // solid pair, 15 % for the shell pair), with contact work left over after the bodies part
-  // (+4.6e-8 J of 5e-7 J for the shells). That is a defect of the penalty's energy accounting to
-  // mend in the contact rebuild, not a property of the pairs.
+  // The energy balance error: 1.5 to 15 % over these runs (2.2 % for the solid pair, 15 % for
+  // the shell pair), with contact work left over after the bodies part (+4.6e-8 J of 5e-7 J for
+  // the shells). That is a defect of the penalty's energy accounting, to mend in the contact
+  // rebuild; until then 20 % only guards against it growing unnoticed. It is not a physical bound.
+  EXPECT_LT(outcome.largest_energy_error, 0.2);
   // The contact surfaces overlap by at most 1 % of the element (0.05 mm), a third of the
   // 0.15 mm they would overlap by the end without contact. The penalty's own give,
   // v sqrt(m / k), is 0.01 to 0.02 mm for these meshes (0.1 K A^2 / V or 0.1 K A / d on a

@@ -107,16 +107,18 @@ concept StatesContactBulkModulus = requires(const double* props) {
   { Law::contact_bulk_modulus(props) } -> std::convertible_to<double>;
 };
 
+/// Whether two C strings are equal, at compile time.
+constexpr bool same_text(const char* a, const char* b) {
+  size_t c = 0;
+  while (a[c] != '\0' && a[c] == b[c]) ++c;
+  return a[c] == b[c];
+}
+
 /// The index of the law's parameter "density", or -1 (found when the table is built).
 template <class Law>
 constexpr int density_parameter_index() {
-  for (size_t k = 0; k < Law::parameters.size(); ++k) {
-    const char* name = Law::parameters[k].name;
-    const char* wanted = "density";
-    size_t c = 0;
-    while (name[c] != '\0' && name[c] == wanted[c]) ++c;
-    if (name[c] == '\0' && wanted[c] == '\0') return static_cast<int>(k);
-  }
+  for (size_t k = 0; k < Law::parameters.size(); ++k)
+    if (same_text(Law::parameters[k].name, "density")) return static_cast<int>(k);
   return -1;
 }
 
@@ -133,6 +135,8 @@ int material_properties_entry(const double* props, talus_material_properties* pr
     constexpr int density = density_parameter_index<Law>();
     static_assert(density >= 0 || Law::kinematics == TALUS_KINEMATICS_ELONGATION,
                   "a material law of solids or shells declares a parameter \"density\"");
+    static_assert(density < 0 || same_text(Law::parameters[density].dimension, "density"),
+                  "the parameter \"density\" has the dimension \"density\" (units convert by it)");
     properties->density = density >= 0 ? props[density] : 0.0;
     properties->contact_bulk_modulus = 0.0;
     if constexpr (StatesContactBulkModulus<Law>)
