@@ -25,6 +25,7 @@ endif()
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_SOURCE_DIR}/sdk/cmake)
 include(TalusWarnings)
+include(TalusPrecompiledHeaders)
 
 # The build tree mirrors the installed layout: bin/talus, lib/libtalus_core.so and the
 # built-in plugins in lib/talus/plugins, where the core looks for them.

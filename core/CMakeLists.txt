@@ -78,13 +78,4 @@ find_package(Threads REQUIRED)
 target_link_libraries(talus_core PRIVATE Threads::Threads)
 target_link_libraries(talus_core PUBLIC Talus::sdk PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 install(TARGETS talus_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# Standard and third-party headers most of the core's sources include, parsed once (about half of
-# a core file's compile time was parsing them). Never a project header: a source still has to
-# include what it uses, and the public headers are checked without it by the plugins that
-# include them. TALUS_PRECOMPILE_HEADERS=OFF builds without it, which shows a missing standard
-# include (README, "Building").
-if(TALUS_PRECOMPILE_HEADERS)
-  target_precompile_headers(talus_core PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem>
-                            <fstream> <functional> <map> <memory> <optional> <set> <sstream> <string>
-                            <vector> <iostream> <limits> <numbers> <stdexcept>)
-endif()
+talus_precompile_standard_headers(talus_core)  # cmake/TalusPrecompiledHeaders.cmake

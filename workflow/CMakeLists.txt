@@ -23,8 +23,4 @@ target_include_directories(talus_workflow PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(talus_workflow PUBLIC talus_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
 install(TARGETS talus_workflow LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-if(TALUS_PRECOMPILE_HEADERS)
-  target_precompile_headers(talus_workflow PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem>
-                            <fstream> <functional> <map> <memory> <optional> <set> <sstream> <string>
-                            <vector> <iostream> <limits> <stdexcept>)
-endif()
+talus_precompile_standard_headers(talus_workflow)
