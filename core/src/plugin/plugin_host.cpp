@@ -1,6 +1,5 @@
-#include <talus/error.hpp>
-
 #include <talus/dimensions.hpp>
+#include <talus/error.hpp>
 #include <talus/plugin_host.hpp>
 
 #include <dlfcn.h>
